@@ -1,0 +1,25 @@
+# The two commands of the README: `make demo` (the main job) and `make test` (the suite).
+PY ?= python3
+VENV := .venv
+BIN := $(VENV)/bin
+
+.PHONY: demo test lint bench clean
+
+$(BIN)/fspo: pyproject.toml
+	$(PY) -m venv $(VENV)
+	$(BIN)/pip install -q --upgrade pip
+	$(BIN)/pip install -q -e '.[dev]'
+	touch $(BIN)/fspo
+
+demo: $(BIN)/fspo
+	$(BIN)/fspo train tasks/delivery.yaml
+
+test: $(BIN)/fspo
+	$(BIN)/python -m pytest -q
+
+lint: $(BIN)/fspo
+	$(BIN)/ruff check ltl2rm fspo cli tests bench
+	$(BIN)/mypy
+
+clean:
+	rm -rf $(VENV) build *.egg-info

@@ -1,0 +1,241 @@
+"""Automata as immutable values: the LDBA, the minimal deterministic automaton, the reward machine.
+
+The alphabet is 2^AP over `atoms` (a sorted tuple). A *letter* is an int bitmask: bit i is set
+iff `atoms[i]` holds. A *guard* (a set of letters) is an int bitmask over the 2^|AP| letters:
+bit `letter` is set iff the edge may be taken on that letter. Guards of one state pair are
+kept merged (one edge per state pair); `ltl2rm.guards` turns them into Boolean formulas.
+
+The constructors below are the formal definitions (keyword-only fields) and validate
+themselves; the algorithms that build them live in `ltl2rm.translate` (LTL -> NBA -> LDBA),
+`ltl2rm.dfa` (minimal deterministic automaton) and `ltl2rm.reward_machine`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass, field
+from enum import Enum
+
+
+class AutomatonError(ValueError):
+    """An automaton that violates its own definition (raised on construction)."""
+
+
+class NotObligationError(ValueError):
+    """The formula's truth is not decided by finite prefixes: no DFA / reward machine exists."""
+
+
+class Status(str, Enum):
+    """What a state of the deterministic automaton knows about the task."""
+
+    DONE = "done"  # every continuation satisfies the formula
+    VIOLATED = "violated"  # no continuation satisfies it
+    OPEN = "open"  # some continuations do, some do not
+
+
+def letter_of(atoms: tuple[str, ...], labels: Iterable[str]) -> int:
+    """The letter (bitmask) in which exactly `labels` hold; labels outside `atoms` are ignored."""
+    true = set(labels)
+    return sum(1 << i for i, a in enumerate(atoms) if a in true)
+
+
+def labels_of(atoms: tuple[str, ...], letter: int) -> frozenset[str]:
+    return frozenset(a for i, a in enumerate(atoms) if letter >> i & 1)
+
+
+def all_letters_guard(atoms: tuple[str, ...]) -> int:
+    return (1 << (1 << len(atoms))) - 1
+
+
+def merged_edges(delta: tuple[tuple[int, ...], ...]) -> tuple[Edge, ...]:
+    """One edge per state pair of a complete transition table, guards merged."""
+    guards: dict[tuple[int, int], int] = {}
+    for q, row in enumerate(delta):
+        for letter, t in enumerate(row):
+            guards[q, t] = guards.get((q, t), 0) | 1 << letter
+    return tuple(Edge(s, t, g) for (s, t), g in guards.items())
+
+
+@dataclass(frozen=True, slots=True)
+class Edge:
+    source: int
+    target: int
+    guard: int  # set of letters, see module docstring
+
+    def admits(self, letter: int) -> bool:
+        return bool(self.guard >> letter & 1)
+
+
+def _check_atoms(atoms: tuple[str, ...]) -> None:
+    if tuple(sorted(set(atoms))) != atoms:
+        raise AutomatonError(f"atoms must be sorted and distinct, got {atoms!r}")
+
+
+@dataclass(frozen=True, kw_only=True)
+class LDBA:
+    """A limit-deterministic Buchi automaton (the paper's Definition 3.1).
+
+    `states` are human-readable names. States in `accepting_component` form the deterministic
+    part: their edges have pairwise disjoint guards and stay in the component. Epsilon-moves
+    go only from the initial component into the accepting component, and all of `accepting`
+    (Buchi acceptance: visited infinitely often) lies in the accepting component.
+    """
+
+    atoms: tuple[str, ...]
+    states: tuple[str, ...]
+    initial: int
+    edges: tuple[Edge, ...]
+    epsilon: tuple[tuple[int, int], ...]
+    accepting: frozenset[int]
+    accepting_component: frozenset[int]
+    formula: str = ""
+
+    def __post_init__(self) -> None:
+        _check_atoms(self.atoms)
+        n = len(self.states)
+        if not 0 <= self.initial < n:
+            raise AutomatonError(f"initial state {self.initial} out of range")
+        full = all_letters_guard(self.atoms)
+        seen: dict[tuple[int, int], int] = {}
+        for e in self.edges:
+            if not (0 <= e.source < n and 0 <= e.target < n):
+                raise AutomatonError(f"edge {e} leaves the state range")
+            if e.guard & ~full or e.guard == 0:
+                raise AutomatonError(f"edge {e} has an empty or out-of-alphabet guard")
+            if (e.source, e.target) in seen:
+                raise AutomatonError(f"two edges {e.source}->{e.target}: merge their guards")
+            seen[e.source, e.target] = e.guard
+            if e.source in self.accepting_component and e.target not in self.accepting_component:
+                raise AutomatonError(f"edge {e} leaves the accepting component")
+        for q in self.accepting_component:
+            union = 0
+            for e in self.edges:
+                if e.source == q:
+                    if union & e.guard:
+                        raise AutomatonError(f"state {q} of the accepting component is not deterministic")
+                    union |= e.guard
+        for src, dst in self.epsilon:
+            if src in self.accepting_component or dst not in self.accepting_component:
+                raise AutomatonError(f"epsilon-move {src}->{dst} must go initial -> accepting component")
+        if not self.accepting <= self.accepting_component:
+            raise AutomatonError("accepting states must lie in the accepting component")
+
+    @property
+    def is_deterministic(self) -> bool:
+        """True when no epsilon-moves exist and every state has disjoint guards."""
+        if self.epsilon:
+            return False
+        union: dict[int, int] = {}
+        for e in self.edges:
+            if union.get(e.source, 0) & e.guard:
+                return False
+            union[e.source] = union.get(e.source, 0) | e.guard
+        return True
+
+    def successors(self, q: int, letter: int) -> frozenset[int]:
+        return frozenset(e.target for e in self.edges if e.source == q and e.admits(letter))
+
+    def epsilon_successors(self, q: int) -> frozenset[int]:
+        return frozenset(d for s, d in self.epsilon if s == q)
+
+
+@dataclass(frozen=True, kw_only=True)
+class DFA:
+    """The minimal deterministic automaton of a formula decided by finite prefixes.
+
+    `delta[q][letter]` is the successor (complete). `status[q]` says whether the task is
+    done, violated or open in q; `accepting` is the weak Buchi acceptance (states in
+    accepting strongly connected parts), so the automaton read on infinite words accepts
+    exactly the formula's models. `states` name each state by its remaining formula.
+    """
+
+    atoms: tuple[str, ...]
+    states: tuple[str, ...]
+    initial: int
+    delta: tuple[tuple[int, ...], ...]
+    accepting: frozenset[int]
+    status: tuple[Status, ...]
+    formula: str = ""
+
+    def __post_init__(self) -> None:
+        _check_atoms(self.atoms)
+        n = len(self.states)
+        k = 1 << len(self.atoms)
+        if len(self.delta) != n or len(self.status) != n:
+            raise AutomatonError("delta and status need one row per state")
+        if not 0 <= self.initial < n:
+            raise AutomatonError(f"initial state {self.initial} out of range")
+        for q, row in enumerate(self.delta):
+            if len(row) != k or not all(0 <= t < n for t in row):
+                raise AutomatonError(f"row {q} of delta must map all {k} letters into the states")
+
+    def run(self, word: Iterable[int]) -> int:
+        q = self.initial
+        for letter in word:
+            q = self.delta[q][letter]
+        return q
+
+    def edges(self) -> tuple[Edge, ...]:
+        """Merged edges, one per state pair."""
+        return merged_edges(self.delta)
+
+
+@dataclass(frozen=True, kw_only=True)
+class RewardConfig:
+    """Rewards of Sec. III-C / IV-A: r0 on edges without progress, r_k on the k-th progress step.
+
+    `progress[k-1]` is r_k; a step that passes several stages at once earns the sum of their
+    rewards; stages beyond the list earn its last entry. `violation` is paid on the edge into
+    the violation sink. `overrides` maps (source name, target name) to a reward.
+    """
+
+    r0: float = -1.0
+    progress: tuple[float, ...] = (20.0, 20.0, 100.0, 100.0)
+    violation: float = -100.0
+    overrides: Mapping[tuple[str, str], float] = field(default_factory=dict)
+
+
+@dataclass(frozen=True, kw_only=True)
+class RewardMachine:
+    """`<Q, q0, 2^P, R, delta, rho>` over the states of the minimal DFA.
+
+    `reward[q][letter]` is the reward of taking the transition `delta[q][letter]`.
+    `distance[q]` is the number of stages left to acceptance (None: acceptance unreachable).
+    """
+
+    atoms: tuple[str, ...]
+    states: tuple[str, ...]
+    initial: int
+    delta: tuple[tuple[int, ...], ...]
+    reward: tuple[tuple[float, ...], ...]
+    status: tuple[Status, ...]
+    distance: tuple[int | None, ...]
+    config: RewardConfig = field(default_factory=RewardConfig)
+    formula: str = ""
+
+    def __post_init__(self) -> None:
+        _check_atoms(self.atoms)
+        n, k = len(self.states), 1 << len(self.atoms)
+        for name, rows in (("delta", self.delta), ("reward", self.reward)):
+            if len(rows) != n or any(len(r) != k for r in rows):
+                raise AutomatonError(f"{name} must have {n} rows of {k} letters")
+        if len(self.status) != n or len(self.distance) != n:
+            raise AutomatonError("status and distance need one entry per state")
+
+    @property
+    def num_states(self) -> int:
+        return len(self.states)
+
+    def letter(self, labels: Iterable[str]) -> int:
+        return letter_of(self.atoms, labels)
+
+    def step(self, q: int, labels: Iterable[str]) -> tuple[int, float, bool, bool]:
+        """One transition on the set of atoms that hold: (q_next, reward, done, violated)."""
+        letter = letter_of(self.atoms, labels)
+        nxt = self.delta[q][letter]
+        st = self.status[nxt]
+        return nxt, self.reward[q][letter], st is Status.DONE, st is Status.VIOLATED
+
+    def edges(self) -> tuple[Edge, ...]:
+        """Merged edges, one per state pair."""
+        return merged_edges(self.delta)
