@@ -1,0 +1,196 @@
+"""The training configuration: one frozen dataclass, loaded from YAML with errors that name the
+file, the key and its line (STYLE.md principle 3)."""
+
+from __future__ import annotations
+
+import dataclasses
+import difflib
+from dataclasses import dataclass, fields
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+ALGOS = ("fspo_m", "fspo_n", "spo_m", "spo_n", "ppo_lag", "ppo")
+SHAPINGS = ("none", "rm", "rm+distance")
+
+
+class ConfigError(ValueError):
+    """A training configuration that cannot be used; the message names the place and the fix."""
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    # What to train on and with what.
+    task: str = ""
+    env_id: str = "fspo/Arena-v0"
+    algo: str = "fspo_m"
+    shaping: str = "rm+distance"  # passed to the env; metrics always use raw info["rm_reward"]
+    seed: int = 0
+    total_steps: int = 200_000  # env steps of this phase (the baseline has its own budget)
+    num_envs: int = 2
+    num_steps: int = 512  # vector steps per rollout (batch = num_steps * num_envs)
+    gamma: float = 0.99
+    gae_lambda: float = 0.95
+    # Networks (Sec. III: Gaussian policy; critics for R, C, D).
+    hidden: tuple[int, ...] = (64, 64)
+    state_dependent_std: bool = False
+    init_log_std: float = -0.5
+    # Step 1, reward improvement: "clip" = eq. 7, "kl" = eq. 6.
+    reward_step: str = "clip"
+    clip_eps: float = 0.2
+    alpha: float = 1.0  # eq. 6 trust-region weight alpha_k
+    update_epochs: int = 10
+    num_minibatches: int = 4
+    lr: float = 3e-4
+    critic_lr: float = 1e-3
+    max_grad_norm: float = 0.5
+    ent_coef: float = 0.0
+    target_kl: float = 0.05  # stop step-1 epochs early when E[KL(pi_k, pi_theta)] exceeds it
+    # Steps 2 and 3, projections (eqs. 11 and 16): full-batch gradient steps from the anchor.
+    proj_iters: int = 10
+    proj_lr: float = 3e-4
+    beta: float = 1.0  # eq. 12 trust coefficient beta_k
+    eta: float = 1.0  # eq. 17 trust coefficient eta_k
+    h_d: float = 5.0  # divergence limit h^D (discounted episode sum of D)
+    h_c: float = 10.0  # cost limit h^C (discounted episode sum of cost)
+    # Multipliers (eqs. 18-21). The algo suffix picks the rule: _m manual, _n learned.
+    nu_init: float = 1.0
+    mu_init: float = 1.0
+    eta_nu: float = 0.05
+    eta_mu: float = 0.05
+    multiplier_lr: float = 0.05  # Adam lr of the learned rule
+    # PPO-Lagrangian (RCPO-style) penalty lambda, projected ascent.
+    lambda_init: float = 0.0
+    lambda_lr: float = 0.05
+    # Baseline pi_B when no --baseline is given (trained first, recorded in the run dir).
+    baseline_algo: str = "ppo"
+    baseline_steps: int = 150_000
+    # Bookkeeping.
+    checkpoint_every: int = 10  # updates
+    final_window: int = 2000  # episodes of the "final" rates (paper Sec. IV-B.2)
+
+    def __post_init__(self) -> None:
+        problems = validate(self)
+        if problems:
+            raise ConfigError("; ".join(problems))
+
+    @property
+    def multiplier_mode(self) -> str:
+        return "learned" if self.algo.endswith("_n") else "manual"
+
+    @property
+    def uses_baseline(self) -> bool:
+        return self.algo in ("fspo_m", "fspo_n")
+
+    @property
+    def batch_size(self) -> int:
+        return self.num_steps * self.num_envs
+
+    def replace(self, **changes: Any) -> TrainConfig:
+        return dataclasses.replace(self, **changes)
+
+    def to_dict(self) -> dict[str, Any]:
+        out = dataclasses.asdict(self)
+        out["hidden"] = list(self.hidden)
+        return out
+
+
+def validate(cfg: TrainConfig) -> list[str]:
+    p = []
+    if cfg.algo not in ALGOS:
+        p.append(f"algo {cfg.algo!r} is not one of {', '.join(ALGOS)}")
+    if cfg.baseline_algo not in ("ppo", "ppo_lag"):
+        p.append(f"baseline_algo {cfg.baseline_algo!r} must be 'ppo' or 'ppo_lag'")
+    if cfg.shaping not in SHAPINGS:
+        p.append(f"shaping {cfg.shaping!r} is not one of {', '.join(SHAPINGS)}")
+    if cfg.reward_step not in ("clip", "kl"):
+        p.append(f"reward_step {cfg.reward_step!r} must be 'clip' (eq. 7) or 'kl' (eq. 6)")
+    for name in ("num_envs", "num_steps", "update_epochs", "num_minibatches", "checkpoint_every"):
+        if getattr(cfg, name) < 1:
+            p.append(f"{name} must be >= 1, got {getattr(cfg, name)}")
+    for name in ("total_steps", "baseline_steps", "proj_iters"):
+        if getattr(cfg, name) < 0:
+            p.append(f"{name} must be >= 0, got {getattr(cfg, name)}")
+    if not 0.0 < cfg.gamma < 1.0:
+        p.append(f"gamma must be in (0, 1), got {cfg.gamma}")
+    if not 0.0 <= cfg.gae_lambda <= 1.0:
+        p.append(f"gae_lambda must be in [0, 1], got {cfg.gae_lambda}")
+    if cfg.batch_size % cfg.num_minibatches:
+        p.append(
+            f"num_steps * num_envs = {cfg.batch_size} is not divisible by "
+            f"num_minibatches = {cfg.num_minibatches}"
+        )
+    for name in ("nu_init", "mu_init", "lambda_init"):
+        if getattr(cfg, name) < 0:
+            p.append(f"{name} must be >= 0 (a multiplier), got {getattr(cfg, name)}")
+    return p
+
+
+_FIELDS = {f.name: f for f in fields(TrainConfig)}
+
+
+def _coerce(name: str, value: Any) -> Any:
+    default = getattr(TrainConfig(), name)
+    if isinstance(default, bool):
+        if not isinstance(value, bool):
+            raise TypeError("expected true or false")
+        return value
+    if isinstance(default, int):
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise TypeError("expected an integer")
+        return value
+    if isinstance(default, float):
+        if isinstance(value, bool) or not isinstance(value, int | float):
+            raise TypeError("expected a number")
+        return float(value)
+    if isinstance(default, tuple):
+        if not isinstance(value, list) or not all(isinstance(v, int) and v > 0 for v in value):
+            raise TypeError("expected a list of positive integers")
+        return tuple(value)
+    if not isinstance(value, str):
+        raise TypeError("expected a string")
+    return value
+
+
+def config_from_mapping(data: dict[str, Any], where: str = "config", lines: dict | None = None,
+                        base: TrainConfig | None = None) -> TrainConfig:
+    """A TrainConfig from a mapping; every error names `where`, the key and (if known) its line."""
+    lines = lines or {}
+    changes: dict[str, Any] = {}
+    for key, value in data.items():
+        at = f"{where}:{lines[key]}" if key in lines else where
+        if key not in _FIELDS:
+            near = difflib.get_close_matches(str(key), list(_FIELDS), n=1)
+            hint = f" (did you mean {near[0]!r}?)" if near else ""
+            raise ConfigError(f"{at}: unknown key {key!r}{hint}")
+        try:
+            changes[key] = _coerce(key, value)
+        except TypeError as exc:
+            raise ConfigError(f"{at}: key {key!r}: {exc}, got {value!r}") from None
+    try:
+        return dataclasses.replace(base or TrainConfig(), **changes)
+    except ConfigError as exc:
+        raise ConfigError(f"{where}: {exc}") from None
+
+
+def load_config(path: str | Path, base: TrainConfig | None = None) -> TrainConfig:
+    """Read a YAML training config (a flat mapping of TrainConfig fields)."""
+    path = Path(path)
+    try:
+        text = path.read_text()
+    except OSError as exc:
+        raise ConfigError(f"{path}: cannot read the config ({exc.strerror})") from None
+    try:
+        node = yaml.compose(text, Loader=yaml.SafeLoader)
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        at = f"{path}:{mark.line + 1}" if mark else str(path)
+        raise ConfigError(f"{at}: not valid YAML ({getattr(exc, 'problem', exc)})") from None
+    if data is None:
+        return base or TrainConfig()
+    if not isinstance(data, dict):
+        raise ConfigError(f"{path}: a training config must be a mapping of keys to values")
+    lines = {k.value: k.start_mark.line + 1 for k, _ in node.value}
+    return config_from_mapping(data, str(path), lines, base)

@@ -1,0 +1,74 @@
+"""One pure function per equation of the paper (Sec. III-B). All return scalars to *minimise*.
+
+Notation: `ratio` = pi_theta(a|s) / pi_k(a|s) on the rollout samples, which turns the paper's
+E_{a ~ pi_theta}[A_{pi_k}(s, a)] into an importance-sampled mean over actions drawn from pi_k;
+`kl_old` = KL(pi_k(.|s) || pi_theta(.|s)) per state (the trust-region term under the sqrt).
+"""
+
+from __future__ import annotations
+
+import torch
+
+# sqrt has an infinite slope at 0 and the KL is exactly 0 at theta = theta_k; clamping keeps
+# the gradient finite (zero) there instead of nan.
+_SQRT_FLOOR = 1e-12
+
+
+def sqrt_mean_kl(kl_old: torch.Tensor) -> torch.Tensor:
+    """sqrt(E_s[KL(pi_k, pi_theta)[s]]), the trust-region penalty of eqs. 6, 12, 17."""
+    return torch.sqrt(kl_old.mean().clamp_min(_SQRT_FLOOR))
+
+
+def kl_penalty_loss(
+    ratio: torch.Tensor, adv: torch.Tensor, kl_old: torch.Tensor, alpha: float
+) -> torch.Tensor:
+    """Eq. 6: -(E[ratio * A^R] - alpha * sqrt(E[KL(pi_k, pi_theta)]))."""
+    return -((ratio * adv).mean() - alpha * sqrt_mean_kl(kl_old))
+
+
+def ppo_clip_loss(ratio: torch.Tensor, adv: torch.Tensor, clip_eps: float) -> torch.Tensor:
+    """Eq. 7: -E[min(ratio * A, clip(ratio, 1 - eps, 1 + eps) * A)]."""
+    clipped = torch.clamp(ratio, 1.0 - clip_eps, 1.0 + clip_eps)
+    return -torch.min(ratio * adv, clipped * adv).mean()
+
+
+def constraint_surrogate(
+    j_old: float,
+    ratio: torch.Tensor,
+    adv: torch.Tensor,
+    kl_old: torch.Tensor,
+    trust_coef: float,
+    limit: float,
+    gamma: float,
+) -> torch.Tensor:
+    """Eqs. 12 and 17: J(pi_k) + 1/(1-gamma) E[ratio * A] + coef * sqrt(E[KL(pi_k, pi_theta)]) - h.
+
+    With A = A^D, coef = beta, h = h^D it is D-hat (eq. 12); with A = A^C, coef = eta,
+    h = h^C it is C-hat (eq. 17). The 1/(1-gamma) factor is the performance-difference
+    identity (eqs. 2 and 4).
+    """
+    return j_old + (ratio * adv).mean() / (1.0 - gamma) + trust_coef * sqrt_mean_kl(kl_old) - limit
+
+
+def projection_loss(
+    kl_anchor: torch.Tensor, multiplier: float, surrogate: torch.Tensor
+) -> torch.Tensor:
+    """Eqs. 11 and 16: E_s[KL(pi_anchor, pi_theta)[s]] + multiplier * surrogate.
+
+    The anchor is pi_{k+1/3} for the divergence projection (eq. 11, multiplier nu) and
+    pi_{k+2/3} for the constraint projection (eq. 16, multiplier mu).
+    """
+    return kl_anchor.mean() + multiplier * surrogate
+
+
+def lagrangian_advantage(adv_r: torch.Tensor, adv_c: torch.Tensor, lam: float) -> torch.Tensor:
+    """PPO-Lagrangian (RCPO-style) mixed advantage (A^R - lambda A^C) / (1 + lambda).
+
+    Dividing by 1 + lambda keeps the advantage's scale bounded as lambda grows.
+    """
+    return (adv_r - lam * adv_c) / (1.0 + lam)
+
+
+def value_loss(values: torch.Tensor, returns: torch.Tensor) -> torch.Tensor:
+    """Mean squared error of the critics against their GAE targets (0.5 * MSE)."""
+    return 0.5 * (values - returns).pow(2).mean()

@@ -1,0 +1,145 @@
+"""Run directories: resolved config, metrics CSV, atomic checkpoints with clear load errors."""
+
+from __future__ import annotations
+
+import csv
+import io
+import os
+import pickle
+import re
+import time
+import zipfile
+from collections.abc import Iterable
+from pathlib import Path
+from typing import Any
+
+import torch
+import yaml
+
+FORMAT = "fspo-checkpoint"
+VERSION = 1
+CHECKPOINT = "checkpoint.pt"  # latest state, what --resume reads
+POLICY = "policy.pt"  # the finished run's checkpoint, what eval / --baseline read
+
+
+class CheckpointError(ValueError):
+    """A checkpoint that cannot be used; the message names the file, the problem and the fix."""
+
+
+def default_run_dir(task: str, algo: str, seed: int, root: str | Path = "runs") -> Path:
+    stem = Path(task).stem if task else "env"
+    stem = re.sub(r"[^A-Za-z0-9_.-]+", "_", stem)
+    return Path(root) / f"{stem}-{algo}-{seed}-{time.strftime('%Y%m%d-%H%M%S')}"
+
+
+def atomic_write_bytes(path: Path, data: bytes) -> None:
+    """Write tmp, fsync, rename: a crash leaves the old file or the new one, never half of one."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.tmp-{os.getpid()}")
+    with open(tmp, "wb") as fh:
+        fh.write(data)
+        fh.flush()
+        os.fsync(fh.fileno())
+    os.replace(tmp, path)
+    try:  # make the rename itself durable
+        dfd = os.open(path.parent, os.O_RDONLY)
+        try:
+            os.fsync(dfd)
+        finally:
+            os.close(dfd)
+    except OSError:
+        pass
+
+
+def save_checkpoint(path: Path, state: dict[str, Any]) -> None:
+    buf = io.BytesIO()
+    torch.save({"format": FORMAT, "version": VERSION, **state}, buf)
+    atomic_write_bytes(Path(path), buf.getvalue())
+
+
+def load_checkpoint(path: str | Path) -> dict[str, Any]:
+    """Load with `weights_only=True`; every failure is a CheckpointError naming path and fix."""
+    path = Path(path)
+    if path.is_dir():
+        for name in (POLICY, CHECKPOINT):
+            if (path / name).is_file():
+                path = path / name
+                break
+        else:
+            raise CheckpointError(
+                f"{path}: no {POLICY} or {CHECKPOINT} in this directory; pass a run directory "
+                "written by `fspo train` or a .pt file inside one"
+            )
+    if not path.is_file():
+        raise CheckpointError(f"{path}: no such checkpoint file; check the path")
+    fix = "it is truncated or not a checkpoint written by `fspo train`; re-run or pick another file"
+    try:
+        state = torch.load(path, map_location="cpu", weights_only=True)
+    except (pickle.UnpicklingError, zipfile.BadZipFile, EOFError) as exc:
+        raise CheckpointError(f"{path}: cannot be read ({type(exc).__name__}): {fix}") from None
+    except RuntimeError as exc:
+        first = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+        raise CheckpointError(f"{path}: cannot be read ({first}): {fix}") from None
+    if not isinstance(state, dict) or state.get("format") != FORMAT:
+        raise CheckpointError(f"{path}: this is a torch file but not an fspo checkpoint: {fix}")
+    if state.get("version") != VERSION:
+        raise CheckpointError(
+            f"{path}: checkpoint version {state.get('version')!r}, this fspo reads {VERSION}; "
+            "re-train with this version"
+        )
+    missing = [k for k in ("config", "policy", "obs_dim", "act_dim") if k not in state]
+    if missing:
+        raise CheckpointError(f"{path}: checkpoint lacks {', '.join(missing)}: {fix}")
+    return state
+
+
+def write_yaml(path: Path, data: dict[str, Any]) -> None:
+    atomic_write_bytes(path, yaml.safe_dump(data, sort_keys=False).encode())
+
+
+class MetricsCSV:
+    """Append-only CSV with a fixed header; `truncate` drops rows written after a checkpoint."""
+
+    def __init__(self, path: Path, columns: Iterable[str]) -> None:
+        self.path = Path(path)
+        self.columns = list(columns)
+        new = not self.path.exists() or self.path.stat().st_size == 0
+        self.fh = open(self.path, "a", newline="")  # held open for the run
+        self.writer = csv.DictWriter(self.fh, fieldnames=self.columns, extrasaction="ignore")
+        if new:
+            self.writer.writeheader()
+            self.fh.flush()
+
+    def write(self, row: dict[str, Any]) -> None:
+        self.writer.writerow(
+            {k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in row.items()}
+        )
+
+    def flush(self) -> None:
+        self.fh.flush()
+
+    def close(self) -> None:
+        self.fh.close()
+
+    @staticmethod
+    def truncate(path: Path, keep_rows: int) -> None:
+        """Keep the header and the first `keep_rows` rows (rewritten atomically)."""
+        path = Path(path)
+        if not path.exists():
+            return
+        lines = path.read_text().splitlines(keepends=True)
+        atomic_write_bytes(path, "".join(lines[: 1 + keep_rows]).encode())
+
+
+def read_csv(path: Path) -> dict[str, list[float]]:
+    """Columns of a metrics CSV as float lists (non-numeric cells become nan)."""
+    with open(path, newline="") as fh:
+        rows = list(csv.DictReader(fh))
+    out: dict[str, list[float]] = {}
+    for row in rows:
+        for k, v in row.items():
+            try:
+                out.setdefault(k, []).append(float(v))
+            except (TypeError, ValueError):
+                out.setdefault(k, []).append(float("nan"))
+    return out

@@ -1,0 +1,190 @@
+"""Trainer: determinism, the autoreset handling, and a short end-to-end run that must beat a
+random policy. `PointGoal` is the toy env the learner tests share (any gymnasium env with
+info["cost"] trains)."""
+
+from __future__ import annotations
+
+import math
+
+import gymnasium as gym
+import numpy as np
+import pytest
+import torch
+
+from fspo.config import TrainConfig
+from fspo.evaluate import evaluate_policy
+from fspo.networks import Policy
+from fspo.trainer import Trainer, make_vector_env, train
+
+TOY_ID = "fspo-test/PointGoal-v0"
+
+
+class PointGoal(gym.Env):
+    """A point mass that should reach a goal on the right past a cost zone in the middle.
+
+    obs = (x, y, goal - position, time left); action = velocity in [-1, 1]^2 (x 0.1 per step).
+    Reward -0.01 a step, +1 on reaching the goal (terminated); cost 1 a step inside the zone
+    (unsafe); truncated after `horizon` steps. `shaped` adds progress toward the goal.
+    """
+
+    metadata = {"render_modes": []}  # noqa: RUF012 - gymnasium's convention
+
+    def __init__(self, horizon: int = 60, shaped: bool = True) -> None:
+        self.horizon, self.shaped = horizon, shaped
+        self.observation_space = gym.spaces.Box(-5.0, 5.0, (5,), np.float32)
+        self.action_space = gym.spaces.Box(-1.0, 1.0, (2,), np.float32)
+        self.goal = np.array([0.8, 0.0])
+        self.zone, self.zone_r = np.array([0.0, 0.0]), 0.3
+
+    def _obs(self) -> np.ndarray:
+        d = self.goal - self.pos
+        return np.array([*self.pos, *d, 1 - self.t / self.horizon], dtype=np.float32)
+
+    def reset(self, *, seed=None, options=None):
+        super().reset(seed=seed)
+        self.pos = np.array([-0.8, self.np_random.uniform(-0.5, 0.5)])
+        self.t = 0
+        return self._obs(), {"cost": 0.0}
+
+    def step(self, action):
+        before = np.linalg.norm(self.goal - self.pos)
+        self.pos = np.clip(self.pos + 0.1 * np.clip(action, -1, 1), -1.0, 1.0)
+        self.t += 1
+        dist = np.linalg.norm(self.goal - self.pos)
+        success = bool(dist < 0.15)
+        unsafe = bool(np.linalg.norm(self.pos - self.zone) < self.zone_r)
+        rm_reward = 1.0 if success else -0.01
+        reward = rm_reward + (before - dist if self.shaped else 0.0)
+        info = {"cost": float(unsafe), "rm_reward": rm_reward, "is_success": success,
+                "unsafe": unsafe, "collision": False, "violation": False}
+        return self._obs(), reward, success, self.t >= self.horizon and not success, info
+
+
+if TOY_ID not in gym.registry:
+    gym.register(TOY_ID, entry_point=PointGoal)
+
+
+def toy_config(**kw) -> TrainConfig:
+    base = dict(env_id=TOY_ID, task="", num_envs=2, num_steps=64, num_minibatches=2,
+                update_epochs=4, proj_iters=3, total_steps=256, baseline_steps=256, seed=3,
+                hidden=(16, 16))
+    base.update(kw)
+    return TrainConfig(**base)
+
+
+def first_updates(cfg: TrainConfig, tmp, n: int, baseline: Policy | None = None):
+    tr = Trainer(cfg, tmp, baseline=baseline, init_policy=baseline, vector="sync",
+                 log=lambda s: None)
+    out = []
+    from fspo.runs import MetricsCSV
+    from fspo.trainer import EPISODE_COLUMNS
+    tmp.mkdir(parents=True, exist_ok=True)
+    csv = MetricsCSV(tmp / "episodes.csv", EPISODE_COLUMNS)
+    for _ in range(n):
+        rows = tr.collect(csv)
+        tr.update(rows)
+        out.append(torch.cat([p.detach().reshape(-1) for p in tr.policy.parameters()]))
+    csv.close()
+    tr.envs.close()
+    return out
+
+
+@pytest.mark.parametrize("algo", ["ppo", "ppo_lag", "spo_m", "fspo_n"])
+def test_same_seed_same_first_updates(tmp_path, algo):
+    cfg = toy_config(algo=algo)
+    baseline = Policy(5, 2, (16, 16)) if cfg.uses_baseline else None
+    a = first_updates(cfg, tmp_path / "a", 2, baseline)
+    b = first_updates(cfg, tmp_path / "b", 2, baseline)
+    for x, y in zip(a, b, strict=True):
+        assert torch.equal(x, y)
+    # ...and the update did something.
+    assert not torch.equal(a[0], a[1])
+
+
+def test_other_seed_other_updates(tmp_path):
+    a = first_updates(toy_config(algo="ppo"), tmp_path / "a", 1)
+    b = first_updates(toy_config(algo="ppo", seed=4), tmp_path / "b", 1)
+    assert not torch.equal(a[0], b[0])
+
+
+def test_rollout_has_no_reset_transitions_and_bootstraps_truncation(tmp_path):
+    """Under SAME_STEP autoreset every stored (s_t, s_{t+1}) pair is a real transition, and the
+    successor value at a truncation is V(final_obs), not V(reset obs)."""
+    cfg = toy_config(algo="ppo", num_envs=2, num_steps=130)  # > 2 horizons of 60 steps
+    tr = Trainer(cfg, tmp_path, vector="sync", log=lambda s: None)
+    from fspo.runs import MetricsCSV
+    from fspo.trainer import EPISODE_COLUMNS
+    csv = MetricsCSV(tmp_path / "episodes.csv", EPISODE_COLUMNS)
+    rows = tr.collect(csv)
+    csv.close()
+    ro = tr.rollout
+    raw = ro.raw_obs.numpy()
+    # time-left feature (last obs column) decreases by 1/60 on every non-final step
+    for i in range(cfg.num_envs):
+        for t in range(cfg.num_steps - 1):
+            step = raw[t, i, 4] - raw[t + 1, i, 4]
+            if ro.dones[t, i]:
+                assert raw[t + 1, i, 4] == pytest.approx(1.0)  # a fresh episode starts
+            else:
+                assert step == pytest.approx(1 / 60, abs=1e-5)
+    trunc = ro.dones & ~ro.terminated
+    assert trunc.any(), "the test needs a truncation"
+    with torch.no_grad():
+        # the final observation of a truncated episode has time left 0: its value differs
+        # from the one of the reset observation stored at t + 1
+        t, i = map(int, torch.nonzero(trunc)[0])
+        assert not torch.allclose(ro.final_values[t, i], ro.values[t + 1, i])
+        nxt = ro.next_values(torch.zeros(cfg.num_envs, 3))
+        assert torch.equal(nxt[t, i], ro.final_values[t, i])
+    lengths = [r["length"] for r in rows]
+    assert all(1 <= n <= 60 for n in lengths)
+    assert sum(1 for r in rows if not r["success"]) >= 1
+    tr.envs.close()
+
+
+def test_async_vector_env_carries_final_obs():
+    cfg = toy_config(num_envs=2)
+    envs = make_vector_env(cfg, "async")
+    try:
+        envs.reset()
+        for _ in range(60):
+            _, _, term, trunc, info = envs.step(np.zeros((2, 2), np.float32))
+        assert np.all(trunc) and "final_obs" in info
+        assert np.asarray(info["final_obs"][0])[4] == pytest.approx(0.0)
+    finally:
+        envs.close()
+
+
+def test_missing_info_keys_train(tmp_path):
+    """An env whose info has only `cost` (no rm_reward, is_success, ...) still trains."""
+    class Bare(gym.Wrapper):
+        def step(self, a):
+            o, r, te, tr, info = self.env.step(a)
+            return o, r, te, tr, {"cost": info["cost"]}
+
+    bare_id = "fspo-test/Bare-v0"
+    if bare_id not in gym.registry:
+        gym.register(bare_id, entry_point=lambda: Bare(PointGoal()))
+    out = train(toy_config(algo="spo_m", env_id=bare_id), tmp_path, vector="sync",
+                log=lambda s: None)
+    assert out.exists()
+
+
+@pytest.mark.slow
+def test_short_training_beats_random_policy(tmp_path):
+    cfg = toy_config(algo="fspo_m", num_steps=256, num_minibatches=4, update_epochs=10,
+                     total_steps=12_288, baseline_steps=16_384, hidden=(32, 32), h_c=0.5,
+                     proj_iters=5)
+    out = train(cfg, tmp_path, vector="sync", log=lambda s: None)
+    from fspo.evaluate import load_policy
+    pol = load_policy(out)
+    random_pol = Policy(5, 2, (32, 32), init_log_std=0.0)
+    with torch.no_grad():  # a random policy: zero mean, unit std, sampled actions
+        for p in random_pol.actor.mean_net.parameters():
+            p.zero_()
+    env = gym.make(TOY_ID)
+    trained = evaluate_policy(pol, env, episodes=40, seed=100)
+    rand = evaluate_policy(random_pol, env, episodes=40, seed=100, deterministic=False)
+    env.close()
+    assert trained.completion_rate > rand.completion_rate + 0.3
+    assert not math.isnan(trained.mean_return)
