@@ -1,0 +1,166 @@
+"""The arena as a plain `gymnasium.Env`: PyBullet dynamics, analytic rays, labels and cost.
+
+It knows nothing of the task's formula: its reward is 0 and its `info` carries what a task
+layer needs (`labels`, `cost`, `collision`, `unsafe`, `min_obstacle_distance`, `position`).
+`fspo.arena.wrappers.RewardMachineWrapper` adds the reward machine (STYLE.md: extra behaviour
+is a Wrapper); the registered id `fspo/Arena-v0` builds both.
+
+Observation (float32), in this order:
+  x, y scaled to [-1, 1]; cos, sin of the heading; forward speed / max speed, yaw rate / max
+  yaw rate (clipped to [-1.5, 1.5]); `num_rays` range readings from the body surface / ray range
+  in [0, 1]; for each region (spec order) its centre in the robot frame / arena diagonal.
+Action: (linear, angular) in [-1, 1]^2, scaled by the robot's speed limits and turned into
+wheel speeds (differential drive).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+
+from fspo.arena.geometry import Geometry
+from fspo.arena.spec import TaskSpec, cost_of_distance, load_task
+
+VEL_CLIP = 1.5
+
+
+class ArenaEnv(gym.Env):
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 10}
+
+    def __init__(
+        self,
+        task: str | os.PathLike[str] | TaskSpec,
+        render_mode: str | None = None,
+        render_size: int = 400,
+    ) -> None:
+        from fspo.arena.world import World  # pybullet only where the world is built
+
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise ValueError(f"render_mode must be one of {self.metadata['render_modes']} or None")
+        self.task = load_task(task)
+        self.render_mode = render_mode
+        self.render_size = render_size
+        self.metadata = {**self.metadata, "render_fps": self.task.physics.control_hz}
+        self.world = World(self.task)
+        self.geometry = Geometry(self.task)
+        spec = self.task
+        rb = spec.robot
+        self._n_rays = rb.num_rays
+        self._n_regions = len(spec.regions)
+        n = 6 + self._n_rays + 2 * self._n_regions
+        low = np.full(n, -1.0, dtype=np.float32)
+        high = np.ones(n, dtype=np.float32)
+        low[4:6], high[4:6] = -VEL_CLIP, VEL_CLIP
+        low[6:6 + self._n_rays] = 0.0
+        self.observation_space = gym.spaces.Box(low, high, dtype=np.float32)
+        self.action_space = gym.spaces.Box(-1.0, 1.0, shape=(2,), dtype=np.float32)
+        self._diag = math.hypot(spec.arena.width, spec.arena.height)
+        self._sx, self._sy = 2.0 / spec.arena.width, 2.0 / spec.arena.height
+        self._steps = 0
+        self._pose = (0.0, 0.0, 0.0)
+        self._trail: list[tuple[float, float]] = []
+        self._render_cache: Any = None
+
+    # -- gymnasium API ------------------------------------------------------------------------
+
+    def reset(
+        self, *, seed: int | None = None, options: dict[str, Any] | None = None
+    ) -> tuple[np.ndarray, dict[str, Any]]:
+        super().reset(seed=seed)
+        x, y, heading = self._sample_start(options or {})
+        self.world.place_robot(x, y, heading)
+        self._steps = 0
+        self._pose = (x, y, heading)
+        self._trail = [(x, y)]
+        obs, info = self._observe(0.0, 0.0, collision=False)
+        return obs, info
+
+    def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
+        a0 = float(action[0])
+        a1 = float(action[1])
+        # clip without numpy: this is the hottest line of the project
+        a0 = -1.0 if a0 < -1.0 else 1.0 if a0 > 1.0 else a0
+        a1 = -1.0 if a1 < -1.0 else 1.0 if a1 > 1.0 else a1
+        rb = self.task.robot
+        self.world.drive(a0 * rb.max_linear_speed, a1 * rb.max_angular_speed)
+        self._steps += 1
+        self._pose = self.world.pose()
+        v, w = self.world.velocity(self._pose[2])
+        collision = self.world.in_contact()
+        obs, info = self._observe(v, w, collision)
+        self._trail.append(self._pose[:2])
+        terminated = bool(collision and self.task.episode.terminate_on_collision)
+        truncated = self._steps >= self.task.episode.max_steps
+        return obs, 0.0, terminated, truncated, info
+
+    def render(self) -> np.ndarray | None:
+        if self.render_mode != "rgb_array":
+            return None
+        from fspo.arena.render import ArenaPainter
+
+        if self._render_cache is None:
+            self._render_cache = ArenaPainter(self.task, size=self.render_size)
+        return self._render_cache.frame(self._pose, trail=self._trail)
+
+    def close(self) -> None:
+        self.world.close()
+
+    # -- helpers --------------------------------------------------------------------------------
+
+    def _sample_start(self, options: dict[str, Any]) -> tuple[float, float, float]:
+        """The spec's start pose, or a free pose drawn from the start region with np_random.
+
+        `options={"pose": (x, y, heading)}` places the robot explicitly (tests, scripted runs).
+        """
+        if "pose" in options:
+            x, y, h = options["pose"]
+            return float(x), float(y), float(h)
+        rb = self.task.robot
+        if rb.start is not None:
+            return rb.start.x, rb.start.y, rb.start.heading
+        area = rb.start_region
+        assert area is not None
+        rng = self.np_random
+        for _ in range(10_000):
+            if hasattr(area, "r"):
+                rr = area.r * math.sqrt(rng.uniform())
+                th = rng.uniform(-math.pi, math.pi)
+                x, y = area.cx + rr * math.cos(th), area.cy + rr * math.sin(th)
+            else:
+                x = area.cx + area.w * (rng.uniform() - 0.5)
+                y = area.cy + area.h * (rng.uniform() - 0.5)
+            if self.geometry.surface_distance(x, y) > 0.0:
+                return x, y, float(rng.uniform(-math.pi, math.pi))
+        raise RuntimeError("no free start pose found in the start region")  # spec checks this
+
+    def _observe(self, v: float, w: float, collision: bool) -> tuple[np.ndarray, dict[str, Any]]:
+        x, y, h = self._pose
+        geo = self.geometry
+        rb = self.task.robot
+        d = geo.surface_distance(x, y)
+        rays = geo.rays(x, y, h)
+        c, s = math.cos(h), math.sin(h)
+        rel = geo.region_xy - (x, y)
+        # region centres in the robot frame (x forward, y left), scaled by the arena diagonal
+        rel_f = (rel[:, 0] * c + rel[:, 1] * s) / self._diag
+        rel_l = (-rel[:, 0] * s + rel[:, 1] * c) / self._diag
+        vn = max(-VEL_CLIP, min(VEL_CLIP, v / rb.max_linear_speed))
+        wn = max(-VEL_CLIP, min(VEL_CLIP, w / rb.max_angular_speed))
+        head = [max(-1.0, min(1.0, x * self._sx - 1.0)), max(-1.0, min(1.0, y * self._sy - 1.0)),
+                c, s, vn, wn]
+        obs = np.concatenate((head, rays / rb.ray_range, np.stack((rel_f, rel_l), 1).ravel()))
+        obs = obs.astype(np.float32)
+        collision = collision or d < 0.0
+        info = {
+            "cost": cost_of_distance(d, self.task.cost),
+            "labels": geo.labels(x, y),
+            "collision": collision,
+            "unsafe": collision or d <= self.task.cost.d_safe,
+            "min_obstacle_distance": d,
+            "position": (x, y, h),
+        }
+        return obs, info

@@ -1,0 +1,181 @@
+"""The reward-machine layer over the arena, with optional potential-based shaping.
+
+`RewardMachineWrapper` reads the arena's `info["labels"]` after every step (the labelling
+L(s, a, s') of Definition 3.1 is the set of regions containing the robot in s'), advances the
+reward machine, pays its reward, appends the one-hot RM state to the observation, and ends the
+episode on acceptance or violation. The RM state is reset on reset (STYLE.md principle 4).
+
+Shaping (Ng, Harada, Russell 1999) adds F = gamma * Phi(s') - Phi(s), which leaves the optimal
+policies unchanged. Phi(s) = 0 at terminal states, so along any episode of T steps the
+discounted sum of F telescopes to gamma^T Phi(s_T) - Phi(s_0).
+  "rm":          Phi(s) = V*(q), the optimal value of the reward machine alone with discount
+                 gamma, by value iteration over the letters the arena can produce (the RM
+                 shaping of Icarte et al., JAIR 2022, Sec. 5; Camacho et al., IJCAI 2019).
+  "rm+distance": Phi(s) = V*(q) - k * dist(robot, nearest region on a progress edge out of q)
+                 / arena diagonal, with k = `distance_weight`.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+
+from fspo.arena.geometry import distance_to_area
+from ltl2rm.automata import RewardMachine, Status, labels_of, letter_of
+
+SHAPINGS = ("none", "rm", "rm+distance")
+
+
+def rm_values(
+    rm: RewardMachine, gamma: float, letters: list[int] | None = None, tol: float = 1e-10
+) -> tuple[float, ...]:
+    """V*(q) = max_letter [R(q, l) + gamma * V*(delta(q, l))], with V* = 0 at terminal states.
+
+    `letters` restricts the maximum to the letters the environment can produce (all by default).
+    """
+    if not 0.0 <= gamma < 1.0:
+        raise ValueError(f"gamma must be in [0, 1), got {gamma}")
+    n = rm.num_states
+    ls = list(range(1 << len(rm.atoms))) if letters is None else letters
+    terminal = [s is not Status.OPEN for s in rm.status]
+    v = [0.0] * n
+    for _ in range(100_000):
+        new = [
+            0.0 if terminal[q] else max(rm.reward[q][a] + gamma * v[rm.delta[q][a]] for a in ls)
+            for q in range(n)
+        ]
+        delta = max((abs(a - b) for a, b in zip(new, v, strict=True)), default=0.0)
+        v = new
+        if delta < tol:
+            break
+    return tuple(v)
+
+
+def progress_targets(rm: RewardMachine, letters: list[int]) -> tuple[tuple[frozenset[str], ...],
+                                                                          ...]:
+    """For each RM state, the label sets (realisable letters) that move it closer to acceptance."""
+    out = []
+    for q in range(rm.num_states):
+        here = rm.distance[q]
+        targets = []
+        if rm.status[q] is Status.OPEN:
+            for a in letters:
+                t = rm.delta[q][a]
+                dt = rm.distance[t]
+                if t != q and rm.status[t] is not Status.VIOLATED and dt is not None and (
+                    here is None or dt < here
+                ):
+                    targets.append(labels_of(rm.atoms, a))
+        out.append(tuple(targets))
+    return tuple(out)
+
+
+class RewardMachineWrapper(gym.Wrapper):
+    """Reward from the reward machine, RM state one-hot in the observation, shaping optional."""
+
+    def __init__(
+        self,
+        env: gym.Env,
+        rm: RewardMachine,
+        *,
+        shaping: str = "none",
+        gamma: float = 0.99,
+        distance_weight: float = 10.0,
+    ) -> None:
+        super().__init__(env)
+        if shaping not in SHAPINGS:
+            raise ValueError(f"shaping must be one of {SHAPINGS}, got {shaping!r}")
+        self.rm = rm
+        self.shaping = shaping
+        self.gamma = gamma
+        self.distance_weight = distance_weight
+        base = env.observation_space
+        assert isinstance(base, gym.spaces.Box)
+        n = rm.num_states
+        self.observation_space = gym.spaces.Box(
+            np.concatenate((base.low, np.zeros(n, dtype=np.float32))),
+            np.concatenate((base.high, np.ones(n, dtype=np.float32))),
+            dtype=np.float32,
+        )
+        self._eye = np.eye(n, dtype=np.float32)
+        arena = env.unwrapped
+        task = getattr(arena, "task", None)
+        if task is not None:
+            realisable = arena.geometry.realisable_letters()
+            letters = sorted({letter_of(rm.atoms, ls) for ls in realisable})
+            self._areas = {r.name: r.area for r in task.regions}
+            self._diag = float(np.hypot(task.arena.width, task.arena.height))
+        else:  # a foreign env with labels only: any letter may occur
+            letters = list(range(1 << len(rm.atoms)))
+            self._areas, self._diag = {}, 1.0
+        self.letters = letters
+        self.values = rm_values(rm, gamma, letters) if shaping != "none" else (0.0,) * n
+        self._targets = progress_targets(rm, letters)
+        self._q = rm.initial
+        self._phi = 0.0
+
+    def potential(self, q: int, position: tuple[float, ...] | None, terminal: bool) -> float:
+        if self.shaping == "none" or terminal:
+            return 0.0
+        phi = self.values[q]
+        if self.shaping == "rm+distance" and position is not None and self._targets[q]:
+            x, y = position[0], position[1]
+            d = min(
+                max((distance_to_area(self._areas[a], x, y) for a in ls), default=0.0)
+                for ls in self._targets[q]
+            )
+            phi -= self.distance_weight * d / self._diag
+        return phi
+
+    def reset(
+        self, *, seed: int | None = None, options: dict[str, Any] | None = None
+    ) -> tuple[np.ndarray, dict[str, Any]]:
+        obs, info = self.env.reset(seed=seed, options=options)
+        self._q = self.rm.initial
+        self._phi = self.potential(self._q, info.get("position"), terminal=False)
+        info = {**info, "rm_state": self._q, "rm_reward": 0.0, "is_success": False,
+                "violation": False, "shaping": 0.0}
+        return np.concatenate((obs, self._eye[self._q])), info
+
+    def step(self, action: Any) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
+        obs, _, terminated, truncated, info = self.env.step(action)
+        q, r, done, violated = self.rm.step(self._q, info["labels"])
+        self._q = q
+        terminated = bool(terminated or done or violated)
+        phi = self.potential(q, info.get("position"), terminal=terminated)
+        shaping = self.gamma * phi - self._phi if self.shaping != "none" else 0.0
+        self._phi = phi
+        info["rm_state"] = q
+        info["rm_reward"] = float(r)
+        info["is_success"] = bool(done)
+        info["violation"] = bool(violated)
+        info["shaping"] = float(shaping)
+        return (np.concatenate((obs, self._eye[q])), float(r) + shaping, terminated, truncated,
+                info)
+
+
+def make_arena(
+    task: Any,
+    *,
+    render_mode: str | None = None,
+    shaping: str = "none",
+    gamma: float = 0.99,
+    distance_weight: float = 10.0,
+    rm: RewardMachine | None = None,
+    render_size: int = 400,
+) -> gym.Env:
+    """Entry point of `fspo/Arena-v0`: the arena of `task` (path or TaskSpec) with its RM."""
+    from fspo.arena.env import ArenaEnv
+
+    env = ArenaEnv(task, render_mode=render_mode, render_size=render_size)
+    if rm is None:
+        from ltl2rm import to_reward_machine
+
+        rm = to_reward_machine(env.task.task.formula, env.task.task.rewards)
+    missing = set(rm.atoms) - {r.name for r in env.task.regions}
+    if missing:
+        raise ValueError(f"reward machine atoms {sorted(missing)} name no region of the task")
+    return RewardMachineWrapper(env, rm, shaping=shaping, gamma=gamma,
+                                distance_weight=distance_weight)
