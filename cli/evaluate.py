@@ -1,0 +1,31 @@
+"""`fspo eval DIR_OR_CKPT`: safety rate, completion rate, mean return and cost of a policy."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+
+def add_parser(p: argparse.ArgumentParser) -> None:
+    p.add_argument("path", help="a run directory or a checkpoint (.pt) written by `fspo train`")
+    p.add_argument("--episodes", type=int, default=100, help="episodes (default 100)")
+    p.add_argument("--seed", type=int, default=0, help="seed of the evaluation episodes")
+    p.add_argument("--gif", metavar="OUT.gif", help="save the first episode as a GIF")
+
+
+def run(args: argparse.Namespace) -> int:
+    from fspo.evaluate import evaluate_run
+    from fspo.runs import CheckpointError
+
+    if args.episodes < 1:
+        print("fspo eval: error: --episodes must be >= 1", file=sys.stderr)
+        return 2
+    try:
+        res = evaluate_run(args.path, args.episodes, args.seed, args.gif)
+    except (CheckpointError, FileNotFoundError, ValueError) as exc:
+        print(f"fspo eval: error: {exc}", file=sys.stderr)
+        return 2
+    print(res.summary())
+    if args.gif:
+        print(f"gif: {args.gif}")
+    return 0

@@ -1,0 +1,26 @@
+"""`fspo plot DIR... -o fig.png`: training curves of one or more runs, overlaid."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+
+def add_parser(p: argparse.ArgumentParser) -> None:
+    p.add_argument("runs", nargs="+", help="run directories written by `fspo train`")
+    p.add_argument("-o", "--out", default="curves.png", help="output image (default curves.png)")
+    p.add_argument("--window", type=int, default=50, help="moving-average window in episodes")
+
+
+def run(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
+    from fspo.plots import PlotError, plot_runs
+
+    try:
+        out = plot_runs([Path(r) for r in args.runs], Path(args.out), max(args.window, 1))
+    except PlotError as exc:
+        print(f"fspo plot: error: {exc}", file=sys.stderr)
+        return 2
+    print(f"wrote {out}")
+    return 0
