@@ -1,0 +1,347 @@
+"""The core form of the constructions: interned formulas over {true, false, p, !p, &, |, X, U, R}.
+
+`Core.add` puts a formula in negation normal form and expands the derived operators (issue 2,
+B.1): `F a = true U a`, `G a = false R a`, `a W b = b R (a | b)`, `a M b = b U (a & b)`,
+`a -> b = !a | b`, `a <-> b = (a & b) | (!a & !b)`, `a xor b = !(a <-> b)`. Conjunctions and
+disjunctions are n-ary with sorted, duplicate-free arguments, so equal subformulas get one id
+and the automata constructions can represent *sets* of subformulas as int bitmasks (bit i =
+node i). Cheap rewrites keep the closure small: constant folding, `p & !p = false`,
+`X true = true`, `a U a = a`, `F F a = F a`, ...
+
+Nodes are numbered in creation order, so children always have smaller ids than their parents.
+Letters are int bitmasks over `atoms` (see `ltl2rm.automata`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from ltl2rm.ast import (
+    FALSE,
+    TRUE,
+    And,
+    Atom,
+    Const,
+    Equiv,
+    Finally,
+    Formula,
+    Globally,
+    Implies,
+    Next,
+    Not,
+    Or,
+    Release,
+    StrongRelease,
+    Until,
+    WeakUntil,
+    Xor,
+)
+
+# node kinds
+K_TRUE, K_FALSE, K_LIT, K_AND, K_OR, K_X, K_U, K_R = range(8)
+STATE_KINDS = (K_LIT, K_X, K_U, K_R)  # the states of the very weak alternating automaton
+
+ID_TRUE, ID_FALSE = 0, 1
+
+
+def as_formula(formula: Formula | str) -> Formula:
+    """The API accepts a `Formula` or its text (parsed with `ltl2rm.parser.parse`)."""
+    if isinstance(formula, str):
+        from ltl2rm.parser import parse
+
+        return parse(formula)
+    if not isinstance(formula, Formula):
+        raise TypeError(f"expected an LTL formula or its text, got {type(formula).__name__}")
+    return formula
+
+
+@dataclass
+class Core:
+    """A table of interned core nodes over a fixed, sorted tuple of atoms (mutable while built)."""
+
+    atoms: tuple[str, ...]
+    kind: list[int] = field(default_factory=lambda: [K_TRUE, K_FALSE])
+    args: list[tuple[int, ...]] = field(default_factory=lambda: [(), ()])
+    # K_LIT: args = (atom index, 1 for p / 0 for !p)
+    _index: dict[tuple[int, tuple[int, ...]], int] = field(default_factory=dict)
+    _implies: dict[tuple[int, int], bool] = field(default_factory=dict)
+
+    # ---- constructors with cheap simplification -------------------------------------------
+    def _intern(self, k: int, a: tuple[int, ...]) -> int:
+        key = (k, a)
+        got = self._index.get(key)
+        if got is None:
+            got = len(self.kind)
+            self.kind.append(k)
+            self.args.append(a)
+            self._index[key] = got
+        return got
+
+    def lit(self, atom: str, positive: bool) -> int:
+        return self._intern(K_LIT, (self.atoms.index(atom), int(positive)))
+
+    def neg_lit(self, n: int) -> int | None:
+        """The id of the complementary literal if it exists already."""
+        i, pos = self.args[n]
+        return self._index.get((K_LIT, (i, 1 - pos)))
+
+    def conj(self, parts: list[int]) -> int:
+        return self._junction(K_AND, parts, ID_TRUE, ID_FALSE)
+
+    def disj(self, parts: list[int]) -> int:
+        return self._junction(K_OR, parts, ID_FALSE, ID_TRUE)
+
+    def _junction(self, k: int, parts: list[int], unit: int, zero: int) -> int:
+        flat: set[int] = set()
+        for p in parts:
+            if p == zero:
+                return zero
+            if p == unit:
+                continue
+            if self.kind[p] == k:
+                flat.update(self.args[p])
+            else:
+                flat.add(p)
+        for p in flat:  # p & !p = false, p | !p = true
+            if self.kind[p] == K_LIT and self.neg_lit(p) in flat:
+                return zero
+        if not flat:
+            return unit
+        if len(flat) == 1:
+            return next(iter(flat))
+        return self._intern(k, tuple(sorted(flat)))
+
+    def nxt(self, a: int) -> int:
+        if a in (ID_TRUE, ID_FALSE):
+            return a
+        return self._intern(K_X, (a,))
+
+    def until(self, a: int, b: int) -> int:
+        if b in (ID_TRUE, ID_FALSE) or a == ID_FALSE or a == b:
+            return b
+        if self.kind[b] == K_U and self.args[b][0] == a:  # a U (a U b) = a U b
+            return b
+        return self._intern(K_U, (a, b))
+
+    def release(self, a: int, b: int) -> int:
+        if b in (ID_TRUE, ID_FALSE) or a == ID_TRUE or a == b:
+            return b
+        if self.kind[b] == K_R and self.args[b][0] == a:  # a R (a R b) = a R b
+            return b
+        return self._intern(K_R, (a, b))
+
+    # ---- translation from the AST -------------------------------------------------------------
+    def add(self, f: Formula, negate: bool = False) -> int:
+        """The node of `f` (of `!f` when `negate`), in negation normal form."""
+        memo: dict[tuple[Formula, bool], int] = {}
+        return self._add(f, negate, memo)
+
+    def _add(self, f: Formula, neg: bool, memo: dict[tuple[Formula, bool], int]) -> int:
+        key = (f, neg)
+        got = memo.get(key)
+        if got is None:
+            got = self._translate(f, neg, memo)
+            memo[key] = got
+        return got
+
+    def _translate(self, f: Formula, neg: bool, memo: dict[tuple[Formula, bool], int]) -> int:
+        def rec(g: Formula, n: bool = neg) -> int:
+            return self._add(g, n, memo)
+
+        if isinstance(f, Const):
+            return ID_TRUE if f.value != neg else ID_FALSE
+        if isinstance(f, Atom):
+            return self.lit(f.name, not neg)
+        if isinstance(f, Not):
+            return rec(f.arg, not neg)
+        if isinstance(f, Next):  # X is self-dual
+            return self.nxt(rec(f.arg))
+        if isinstance(f, Finally):  # !F a = G !a
+            a = rec(f.arg)
+            return self.release(ID_FALSE, a) if neg else self.until(ID_TRUE, a)
+        if isinstance(f, Globally):
+            a = rec(f.arg)
+            return self.until(ID_TRUE, a) if neg else self.release(ID_FALSE, a)
+        if isinstance(f, And):
+            parts = [rec(f.left), rec(f.right)]
+            return self.disj(parts) if neg else self.conj(parts)
+        if isinstance(f, Or):
+            parts = [rec(f.left), rec(f.right)]
+            return self.conj(parts) if neg else self.disj(parts)
+        if isinstance(f, Implies):  # !(a -> b) = a & !b
+            if neg:
+                return self.conj([rec(f.left, False), rec(f.right, True)])
+            return self.disj([rec(f.left, True), rec(f.right, False)])
+        if isinstance(f, (Equiv, Xor)):
+            equiv = isinstance(f, Equiv) != neg
+            a, na = rec(f.left, False), rec(f.left, True)
+            b, nb = rec(f.right, False), rec(f.right, True)
+            if equiv:
+                return self.disj([self.conj([a, b]), self.conj([na, nb])])
+            return self.disj([self.conj([a, nb]), self.conj([na, b])])
+        if isinstance(f, Until):  # !(a U b) = !a R !b
+            a, b = rec(f.left), rec(f.right)
+            return self.release(a, b) if neg else self.until(a, b)
+        if isinstance(f, Release):
+            a, b = rec(f.left), rec(f.right)
+            return self.until(a, b) if neg else self.release(a, b)
+        if isinstance(f, WeakUntil):  # a W b = b R (a | b);  !(a W b) = !b U (!a & !b)
+            a, b = rec(f.left), rec(f.right)
+            return self.until(b, self.conj([a, b])) if neg else self.release(b, self.disj([a, b]))
+        if isinstance(f, StrongRelease):  # a M b = b U (a & b);  !(a M b) = !b R (!a | !b)
+            a, b = rec(f.left), rec(f.right)
+            return self.release(b, self.disj([a, b])) if neg else self.until(b, self.conj([a, b]))
+        raise TypeError(f"not an LTL formula node: {f!r}")
+
+    # ---- syntactic implication (Somenzi & Bloem, CAV 2000, "Efficient Buchi automata from LTL
+    # formulae", Sec. 4), used to drop redundant conjuncts and disjuncts of automaton states
+    def implies(self, a: int, b: int) -> bool:
+        """A sound (incomplete) test of `a -> b` being valid."""
+        if a == b or b == ID_TRUE or a == ID_FALSE:
+            return True
+        key = (a, b)
+        got = self._implies.get(key)
+        if got is None:
+            self._implies[key] = False  # cut cycles; the recursion only descends anyway
+            got = self._implies_rules(a, b)
+            self._implies[key] = got
+        return got
+
+    def _implies_rules(self, a: int, b: int) -> bool:
+        ka, aa = self.kind[a], self.args[a]
+        kb, ab = self.kind[b], self.args[b]
+        if ka == K_OR:
+            return all(self.implies(x, b) for x in aa)
+        if kb == K_AND:
+            return all(self.implies(a, y) for y in ab)
+        if ka == K_AND and any(self.implies(x, b) for x in aa):
+            return True
+        if kb == K_OR and any(self.implies(a, y) for y in ab):
+            return True
+        if kb == K_U:  # a -> y gives a -> x U y;  x' -> x, y' -> x U y give x' U y' -> x U y
+            if self.implies(a, ab[1]):
+                return True
+            if ka == K_U and self.implies(aa[0], ab[0]) and self.implies(aa[1], b):
+                return True
+        if ka == K_U and self.implies(aa[0], b) and self.implies(aa[1], b):
+            return True  # x' U y' holds at 0 through x' or y'
+        if ka == K_R:  # x' R y' -> y';  and R is monotone in both arguments
+            if self.implies(aa[1], b):
+                return True
+            if kb == K_R and self.implies(aa[0], ab[0]) and self.implies(aa[1], ab[1]):
+                return True
+        if kb == K_R and self.implies(a, ab[0]) and self.implies(a, ab[1]):
+            return True  # x & y at 0 releases y at once
+        if ka == K_X and kb == K_X:
+            return self.implies(aa[0], ab[0])
+        return False
+
+    def reduce_clause(self, mask: int) -> int:
+        """Drop the members of a conjunction that another member implies."""
+        nodes = bits(mask)
+        if len(nodes) < 2:
+            return mask
+        out = mask
+        for n in nodes:
+            if any(m != n and out >> m & 1 and self.implies(m, n) for m in nodes):
+                out &= ~(1 << n)
+        return out
+
+    def clause_implies(self, c1: int, c2: int) -> bool:
+        """Whether the conjunction c1 implies the conjunction c2 (sound, incomplete)."""
+        n1 = bits(c1)
+        return all(any(self.implies(a, b) for a in n1) for b in bits(c2))
+
+    def reduce_dnf(self, clauses: list[int]) -> list[int]:
+        """A minimal DNF without clauses implied by another kept clause."""
+        cs = minimal([self.reduce_clause(c) for c in clauses])
+        if len(cs) < 2:
+            return cs
+        out: list[int] = []
+        for i, c in enumerate(cs):
+            if not any(
+                j != i and ((j < i and c2 in out) or j > i) and self.clause_implies(c, c2)
+                for j, c2 in enumerate(cs)
+            ):
+                out.append(c)
+        return out
+
+    # ---- queries ---------------------------------------------------------------------------
+    def sat(self, n: int, letter: int) -> bool:
+        """Whether literal node `n` holds in `letter`."""
+        i, pos = self.args[n]
+        return (letter >> i & 1) == pos
+
+    def to_formula(self, n: int) -> Formula:
+        """Back to the AST, for state names; `true U a` reads as `F a`, `false R a` as `G a`."""
+        k, a = self.kind[n], self.args[n]
+        if k == K_TRUE:
+            return TRUE
+        if k == K_FALSE:
+            return FALSE
+        if k == K_LIT:
+            atom = Atom(self.atoms[a[0]])
+            return atom if a[1] else Not(atom)
+        if k in (K_AND, K_OR):
+            op = And if k == K_AND else Or
+            parts = [self.to_formula(c) for c in a]
+            out = parts[0]
+            for p in parts[1:]:
+                out = op(out, p)
+            return out
+        if k == K_X:
+            return Next(self.to_formula(a[0]))
+        if k == K_U:
+            if a[0] == ID_TRUE:
+                return Finally(self.to_formula(a[1]))
+            return Until(self.to_formula(a[0]), self.to_formula(a[1]))
+        if a[0] == ID_FALSE:
+            return Globally(self.to_formula(a[1]))
+        return Release(self.to_formula(a[0]), self.to_formula(a[1]))
+
+    def name(self, n: int) -> str:
+        return to_text(self.to_formula(n))
+
+    def clause_formula(self, mask: int) -> Formula:
+        """The conjunction of the nodes in bitmask `mask` (`true` for the empty set)."""
+        nodes = bits(mask)
+        if not nodes:
+            return TRUE
+        out = self.to_formula(nodes[0])
+        for n in nodes[1:]:
+            out = And(out, self.to_formula(n))
+        return out
+
+
+def to_text(f: Formula) -> str:
+    """Spot syntax via the shared printer."""
+    from ltl2rm.printer import to_spot
+
+    return to_spot(f)
+
+
+def bits(mask: int) -> list[int]:
+    """The positions of the set bits of `mask`, ascending."""
+    out = []
+    while mask:
+        low = mask & -mask
+        out.append(low.bit_length() - 1)
+        mask ^= low
+    return out
+
+
+def minimal(masks: list[int]) -> list[int]:
+    """The antichain of subset-minimal masks (a minimal DNF / a set of non-dominated targets)."""
+    if len(masks) <= 1:
+        return list(masks)
+    out: list[int] = []
+    for m in sorted(set(masks), key=int.bit_count):
+        if all(o & ~m for o in out):
+            out.append(m)
+    return out
+
+
+def core_of(formula: Formula, negate: bool = False) -> tuple[Core, int]:
+    """A fresh core table over the formula's atoms and the node of `formula` (or `!formula`)."""
+    core = Core(tuple(sorted(formula.atoms())))
+    return core, core.add(formula, negate)

@@ -1,0 +1,307 @@
+"""The minimal deterministic automaton of a formula whose truth finite prefixes decide.
+
+Construction (issue 2, B.5):
+
+1. *Formula progression.* A state is a residual formula: what is left to satisfy after the
+   letters read so far, kept canonical as a minimal DNF (an antichain of sets of core
+   subformulas, `ltl2rm.core`). The residual of a literal p after letter s is true iff p is in s,
+   `prog(X a) = a`, `prog(a U b) = prog(b) | (prog(a) & a U b)`,
+   `prog(a R b) = prog(b) & (prog(a) | a R b)`; `&`, `|` distribute. These are exactly the
+   transitions of the alternating automaton of `ltl2rm.nba`, so the progression automaton is its
+   deterministic (subset-of-clauses) unfolding, finite because the closure is.
+2. *Colouring.* Every state's language is its residual's, so all cycles of one strongly connected
+   component (SCC) are accepting or all rejecting whenever the formula has a weak deterministic
+   automaton at all (cycles of one SCC map into one SCC of the minimal one). One lasso through
+   each SCC, checked with `ltl2rm.semantics`, decides its colour.
+3. *Minimisation* of the weak automaton (Loding, "Efficient minimization of deterministic weak
+   omega-automata", IPL 2001): colours are normalised bottom-up over the SCC DAG (a non-trivial
+   SCC gets the least number >= its successors' colours whose parity says accepting (even) or
+   rejecting (odd), a transient state the maximum of its successors' colours), then Moore
+   partition refinement starts from the colour partition. The result has one state per
+   language (tests/test_dfa.py checks this by a product construction).
+4. *Verification.* The automaton must accept exactly the models: its product with the Buchi
+   automaton of the negation, restricted to accepting SCCs, and the product of its rejecting
+   SCCs with the Buchi automaton of the formula must both be empty. Otherwise the formula is
+   not an obligation formula and `NotObligationError` says to use the LDBA.
+
+Status per state: done (every reachable cycle accepting: all continuations satisfy), violated
+(no reachable accepting cycle), open otherwise. States are named by their remaining formula in
+Spot syntax; the done state is `true` and the violated one `false`.
+"""
+
+from __future__ import annotations
+
+import functools
+from collections import deque
+
+from ltl2rm.ast import FALSE, Formula, Or
+from ltl2rm.automata import DFA, NotObligationError, Status
+from ltl2rm.core import Core, as_formula, bits, core_of, minimal, to_text
+from ltl2rm.nba import TGBA, Alternating, sccs, tgba_of, unique_names
+from ltl2rm.semantics import evaluate
+
+Residual = tuple[int, ...]  # sorted antichain of clause masks; () = false, (0,) = true
+
+
+def to_dfa(formula: Formula | str) -> DFA:
+    """The minimal deterministic (weak Buchi) automaton of an obligation formula.
+
+    Raises `NotObligationError` when no such automaton exists (e.g. `G F p`, `G(a -> F b)`).
+    """
+    got = _dfa_or_error(as_formula(formula))
+    if isinstance(got, NotObligationError):
+        raise NotObligationError(str(got))
+    return got
+
+
+@functools.lru_cache(maxsize=512)
+def _dfa_or_error(f: Formula) -> DFA | NotObligationError:
+    """Memoised, failures included: `to_ldba` asks for the DFA of the same formula."""
+    try:
+        return _build(f)
+    except NotObligationError as err:
+        return err
+
+
+def _build(f: Formula) -> DFA:
+    core, root = core_of(f)
+    alt = Alternating(core)
+    letters = range(1 << len(core.atoms))
+
+    # 1. progression automaton
+    clause_memo: dict[tuple[int, int], list[int]] = {}
+
+    def prog_clause(clause: int, letter: int) -> list[int]:
+        key = (clause, letter)
+        got = clause_memo.get(key)
+        if got is None:
+            got = [0]
+            for q in bits(clause):
+                got = minimal([t | tq for t in got for tq in alt.delta(q, letter)])
+                if not got:
+                    break
+            clause_memo[key] = got
+        return got
+
+    # Redundant clauses and conjuncts go (syntactic implication, `Core.reduce_dnf`): fewer,
+    # shorter residuals; the languages stay the same, so steps 2-4 are unaffected.
+    residuals: list[Residual] = [tuple(sorted(core.reduce_dnf(list(alt.dnf(root)))))]
+    index = {residuals[0]: 0}
+    delta: list[list[int]] = []
+    i = 0
+    while i < len(residuals):
+        row = []
+        for letter in letters:
+            nxt = tuple(
+                sorted(core.reduce_dnf([t for c in residuals[i] for t in prog_clause(c, letter)]))
+            )
+            if nxt not in index:
+                index[nxt] = len(residuals)
+                residuals.append(nxt)
+            row.append(index[nxt])
+        delta.append(row)
+        i += 1
+
+    # 2. colour each SCC by one lasso
+    n = len(residuals)
+    graph = [sorted(set(row)) for row in delta]
+    comps = sccs(n, graph)
+    accepting = [False] * n
+    for comp in comps:
+        if len(comp) == 1 and comp[0] not in graph[comp[0]]:
+            continue  # transient: no cycle, colour irrelevant
+        res = residuals[comp[0]]
+        if res in ((), (0,)):
+            good = res == (0,)
+        else:
+            loop = _cycle(comp, delta)
+            val = evaluate(core, [], loop)
+            good = any(all(val[m] & 1 for m in bits(c)) for c in res)
+        for v in comp:
+            accepting[v] = good
+
+    # 3. minimise, 4. verify
+    blocks = _minimise(delta, accepting, comps, graph)
+    dfa_delta, dfa_acc, reps = _quotient(delta, accepting, blocks)
+    text = to_text(f)
+    _verify(dfa_delta, dfa_acc, tgba_of(f, True), tgba_of(f, False), text)
+
+    status = _status(dfa_delta, dfa_acc)
+    names = []
+    for q, rep in enumerate(reps):
+        if status[q] is Status.DONE:
+            names.append("true")
+        elif status[q] is Status.VIOLATED:
+            names.append("false")
+        else:
+            names.append(to_text(_residual_formula(core, residuals[rep])))
+    return DFA(
+        atoms=core.atoms,
+        states=unique_names(names),
+        initial=0,
+        delta=tuple(tuple(r) for r in dfa_delta),
+        accepting=frozenset(q for q in range(len(reps)) if dfa_acc[q]),
+        status=tuple(status),
+        formula=text,
+    )
+
+
+def _residual_formula(core: Core, res: Residual) -> Formula:
+    if not res:
+        return FALSE
+    out = core.clause_formula(res[0])
+    for c in res[1:]:
+        out = Or(out, core.clause_formula(c))
+    return out
+
+
+def _cycle(comp: list[int], delta: list[list[int]]) -> list[int]:
+    """The letters of a shortest cycle from comp[0] back to itself inside the component."""
+    start, inside = comp[0], set(comp)
+    parent: dict[int, tuple[int, int]] = {}
+    queue = deque([start])
+    while queue:
+        v = queue.popleft()
+        for letter, t in enumerate(delta[v]):
+            if t not in inside:
+                continue
+            if t == start:
+                word = [letter]
+                while v != start:
+                    v, a = parent[v]
+                    word.append(a)
+                return word[::-1]
+            if t not in parent:
+                parent[t] = (v, letter)
+                queue.append(t)
+    raise AssertionError("a non-trivial SCC has a cycle")
+
+
+def _minimise(
+    delta: list[list[int]], accepting: list[bool], comps: list[list[int]], graph: list[list[int]]
+) -> list[int]:
+    """Loding's normalised colouring, then Moore refinement; block number per state."""
+    n = len(delta)
+    colour = [0] * n
+    scc_of = [0] * n
+    for ci, comp in enumerate(comps):
+        for v in comp:
+            scc_of[v] = ci
+    for ci, comp in enumerate(comps):  # sinks first
+        succ = [colour[t] for v in comp for t in graph[v] if scc_of[t] != ci]
+        top = max(succ, default=None)
+        trivial = len(comp) == 1 and comp[0] not in graph[comp[0]]
+        if trivial:
+            c = top if top is not None else 0
+        else:
+            parity = 0 if accepting[comp[0]] else 1
+            if top is None:
+                c = parity
+            else:
+                c = top if top % 2 == parity else top + 1
+        for v in comp:
+            colour[v] = c
+    block = colour
+    count = len(set(block))
+    while True:
+        sig = [(block[q], *(block[t] for t in delta[q])) for q in range(n)]
+        ids: dict[tuple[int, ...], int] = {}
+        new = [ids.setdefault(s, len(ids)) for s in sig]
+        if len(ids) == count:
+            return new
+        block, count = new, len(ids)
+
+
+def _quotient(
+    delta: list[list[int]], accepting: list[bool], blocks: list[int]
+) -> tuple[list[list[int]], list[bool], list[int]]:
+    """The quotient automaton, states renumbered in BFS order from the initial state 0."""
+    order = {blocks[0]: 0}
+    reps = [0]
+    rows: list[list[int]] = []
+    i = 0
+    while i < len(reps):
+        row = []
+        for t in delta[reps[i]]:
+            b = blocks[t]
+            if b not in order:
+                order[b] = len(reps)
+                reps.append(t)
+            row.append(order[b])
+        rows.append(row)
+        i += 1
+    return rows, [accepting[r] for r in reps], reps
+
+
+def _status(delta: list[list[int]], accepting: list[bool]) -> list[Status]:
+    n = len(delta)
+    graph = [sorted(set(row)) for row in delta]
+    done = [False] * n
+    violated = [False] * n
+    scc_of = {}
+    comps = sccs(n, graph)
+    for ci, comp in enumerate(comps):
+        for v in comp:
+            scc_of[v] = ci
+    for ci, comp in enumerate(comps):  # sinks first
+        trivial = len(comp) == 1 and comp[0] not in graph[comp[0]]
+        out = [t for v in comp for t in graph[v] if scc_of[t] != ci]
+        d = (trivial or accepting[comp[0]]) and all(done[t] for t in out)
+        x = (trivial or not accepting[comp[0]]) and all(violated[t] for t in out)
+        for v in comp:
+            done[v], violated[v] = d, x
+    return [
+        Status.DONE if done[q] else Status.VIOLATED if violated[q] else Status.OPEN
+        for q in range(n)
+    ]
+
+
+def _verify(
+    delta: list[list[int]], accepting: list[bool], neg: TGBA, pos: TGBA, text: str
+) -> None:
+    """Step 4: raise NotObligationError unless the weak automaton accepts exactly the models."""
+    if _product_nonempty(delta, accepting, neg) or _product_nonempty(
+        delta, [not a for a in accepting], pos
+    ):
+        raise NotObligationError(
+            f"`{text}` is not an obligation formula: finite prefixes do not always decide it, "
+            "so it has no deterministic finite automaton and no reward machine; "
+            "use the LDBA instead (`--automaton ldba`)"
+        )
+
+
+def _product_nonempty(delta: list[list[int]], ok: list[bool], tgba: TGBA) -> bool:
+    """Whether some word has a run ending in `ok` DFA states and an accepting TGBA run."""
+    all_marks = (1 << tgba.num_marks) - 1
+    start = (0, tgba.initial)
+    index = {start: 0}
+    states = [start]
+    edges: list[list[tuple[int, int]]] = []
+    i = 0
+    while i < len(states):
+        d, s = states[i]
+        out = []
+        for letter, row in enumerate(tgba.succ[s]):
+            d2 = delta[d][letter]
+            for t, m in row:
+                key = (d2, t)
+                if key not in index:
+                    index[key] = len(states)
+                    states.append(key)
+                out.append((index[key], m))
+        edges.append(out)
+        i += 1
+    graph = [sorted({t for t, _ in out}) for out in edges]
+    for comp in sccs(len(states), graph):
+        if not ok[states[comp[0]][0]]:
+            continue
+        inside = set(comp)
+        marks, cycle = 0, False
+        for v in comp:
+            for t, m in edges[v]:
+                if t in inside:
+                    cycle = True
+                    marks |= m
+        if cycle and marks == all_marks:
+            return True
+    return False

@@ -1,0 +1,433 @@
+"""LTL -> transition-based generalized Buchi automaton -> state-based Buchi automaton.
+
+The translation of Gastin & Oddoux (CAV 2001, "Fast LTL to Buchi automata translation"):
+
+1. The core formula (`ltl2rm.core`) defines a *very weak alternating automaton* whose states are
+   its literal and temporal subformulas. Its transition function, computed letter by letter and
+   returned as a set of target sets (a DNF; sets are int bitmasks over node ids):
+       delta(p) = {{}} if p holds else {},  delta(a & b) = delta(a) (x) delta(b),
+       delta(a | b) = delta(a) u delta(b),  delta(X a) = DNF(a),
+       delta(a U b) = delta(b) u (delta(a) (x) {{a U b}}),
+       delta(a R b) = delta(b) (x) (delta(a) u {{a R b}}),
+   where (x) unions one target of each side. Only subset-minimal targets are kept: fewer
+   obligations accept more, and a smaller target loops on a U-state only if a larger one does.
+2. The generalized Buchi automaton (TGBA) has sets of alternating states as states; a transition
+   from S chooses one target per member and goes to their union. There is one acceptance mark per
+   U-subformula u: a transition carries u's mark unless u is in S and u's chosen move loops on u
+   (a branch that stays in `a U b` forever never fulfils b). Dominated choices (larger target and
+   fewer marks) are dropped, and states with an empty language are pruned.
+3. Degeneralisation by the counter construction: states (S, i), i = number of marks seen in order
+   since the last accepting visit; level k (all marks seen) is accepting.
+
+Everything runs on int bitmasks (letters, guards, state sets), which keeps the 55 DAC patterns
+well inside the benchmark budget of `bench/compile.py`.
+"""
+
+from __future__ import annotations
+
+import functools
+from dataclasses import dataclass
+
+from ltl2rm.ast import Formula
+
+from ltl2rm.core import (
+    K_AND,
+    K_FALSE,
+    K_LIT,
+    K_OR,
+    K_R,
+    K_TRUE,
+    K_U,
+    K_X,
+    Core,
+    bits,
+    core_of,
+    minimal,
+    to_text,
+)
+
+
+class Alternating:
+    """The very weak alternating automaton of a core table, with its transitions memoised."""
+
+    def __init__(self, core: Core) -> None:
+        self.core = core
+        self._delta: dict[tuple[int, int], tuple[int, ...]] = {}
+        self._dnf: dict[int, tuple[int, ...]] = {}
+
+    def dnf(self, n: int) -> tuple[int, ...]:
+        """The minimal DNF of node n over the alternating states (literals and temporal nodes)."""
+        got = self._dnf.get(n)
+        if got is None:
+            k, a = self.core.kind[n], self.core.args[n]
+            if k == K_TRUE:
+                got = (0,)
+            elif k == K_FALSE:
+                got = ()
+            elif k == K_AND:
+                acc = [0]
+                for c in a:
+                    acc = minimal([x | y for x in acc for y in self.dnf(c)])
+                got = tuple(acc)
+            elif k == K_OR:
+                got = tuple(minimal([m for c in a for m in self.dnf(c)]))
+            else:
+                got = (1 << n,)
+            self._dnf[n] = got
+        return got
+
+    def delta(self, n: int, letter: int) -> tuple[int, ...]:
+        """The minimal target sets of node n on `letter` (the DNF of its progression)."""
+        key = (n, letter)
+        got = self._delta.get(key)
+        if got is None:
+            got = tuple(self._compute(n, letter))
+            self._delta[key] = got
+        return got
+
+    def _compute(self, n: int, letter: int) -> list[int]:
+        core = self.core
+        k, a = core.kind[n], core.args[n]
+        if k == K_TRUE:
+            return [0]
+        if k == K_FALSE:
+            return []
+        if k == K_LIT:
+            return [0] if core.sat(n, letter) else []
+        if k == K_AND:
+            acc = [0]
+            for c in a:
+                acc = minimal([x | y for x in acc for y in self.delta(c, letter)])
+                if not acc:
+                    break
+            return acc
+        if k == K_OR:
+            return minimal([m for c in a for m in self.delta(c, letter)])
+        if k == K_X:
+            return list(self.dnf(a[0]))
+        me = 1 << n
+        left = self.delta(a[0], letter)
+        right = self.delta(a[1], letter)
+        if k == K_U:
+            return minimal([*right, *(t | me for t in left)])
+        assert k == K_R
+        return minimal([x | y for x in right for y in (*left, me)])
+
+
+@dataclass(frozen=True)
+class TGBA:
+    """Transition-based generalized Buchi automaton; `succ[q][letter]` = ((target, marks), ...).
+
+    `marks` is a bitmask over the `num_marks` acceptance sets; a run is accepting when it takes
+    transitions with every mark infinitely often. `masks[q]` is the set of alternating states
+    (-1 for a pseudo-initial state that stands for a disjunction).
+    """
+
+    atoms: tuple[str, ...]
+    names: tuple[str, ...]
+    masks: tuple[int, ...]
+    initial: int
+    succ: tuple[tuple[tuple[tuple[int, int], ...], ...], ...]
+    num_marks: int
+
+
+@dataclass(frozen=True)
+class NBA:
+    """State-based Buchi automaton; `succ[q][letter]` is the tuple of successors."""
+
+    atoms: tuple[str, ...]
+    names: tuple[str, ...]
+    initial: int
+    succ: tuple[tuple[tuple[int, ...], ...], ...]
+    accepting: frozenset[int]
+
+    @property
+    def is_deterministic(self) -> bool:
+        return all(len(ts) <= 1 for row in self.succ for ts in row)
+
+
+def _closure(core: Core, root: int) -> list[int]:
+    seen, stack = {root}, [root]
+    while stack:
+        n = stack.pop()
+        for c in () if core.kind[n] == K_LIT else core.args[n]:
+            if c not in seen:
+                seen.add(c)
+                stack.append(c)
+    return sorted(seen)
+
+
+def _dominated_free(options: list[tuple[int, int]]) -> list[tuple[int, int]]:
+    """Drop (t, m) when some other (t2, m2) has t2 a subset of t and m2 a superset of m."""
+    opts = sorted(set(options), key=lambda o: (o[0].bit_count(), -o[1].bit_count()))
+    out: list[tuple[int, int]] = []
+    for t, m in opts:
+        if not any(not (t2 & ~t) and not (m & ~m2) for t2, m2 in out):
+            out.append((t, m))
+    return out
+
+
+def unique_names(names: list[str]) -> tuple[str, ...]:
+    """Append ` #2`, ` #3`, ... to repeated names so that every state has its own name."""
+    seen: dict[str, int] = {}
+    out = []
+    for n in names:
+        c = seen.get(n, 0) + 1
+        seen[n] = c
+        out.append(n if c == 1 else f"{n} #{c}")
+    return tuple(out)
+
+
+def sccs(n: int, succ: list[list[int]]) -> list[list[int]]:
+    """Tarjan's strongly connected components (iterative), sinks first (reverse topological)."""
+    index = [-1] * n
+    low = [0] * n
+    on = [False] * n
+    stack: list[int] = []
+    out: list[list[int]] = []
+    counter = 0
+    for s in range(n):
+        if index[s] != -1:
+            continue
+        work = [(s, 0)]
+        index[s] = low[s] = counter
+        counter += 1
+        stack.append(s)
+        on[s] = True
+        while work:
+            v, i = work[-1]
+            if i < len(succ[v]):
+                work[-1] = (v, i + 1)
+                w = succ[v][i]
+                if index[w] == -1:
+                    index[w] = low[w] = counter
+                    counter += 1
+                    stack.append(w)
+                    on[w] = True
+                    work.append((w, 0))
+                elif on[w]:
+                    low[v] = min(low[v], index[w])
+            else:
+                work.pop()
+                if work:
+                    u = work[-1][0]
+                    low[u] = min(low[u], low[v])
+                if low[v] == index[v]:
+                    comp = []
+                    while True:
+                        w = stack.pop()
+                        on[w] = False
+                        comp.append(w)
+                        if w == v:
+                            break
+                    out.append(comp)
+    return out
+
+
+def live_states(n: int, succ: list[list[int]], good_scc) -> list[bool]:
+    """States that reach a strongly connected component accepted by `good_scc(component)`."""
+    comps = sccs(n, succ)
+    live = [False] * n
+    for comp in comps:  # sinks first: successors are decided before their predecessors
+        if good_scc(comp) or any(live[t] for v in comp for t in succ[v]):
+            for v in comp:
+                live[v] = True
+    return live
+
+
+def build_tgba(core: Core, root: int) -> TGBA:
+    """Steps 1-2 of the module docstring, for the formula at node `root`."""
+    alt = Alternating(core)
+    letters = range(1 << len(core.atoms))
+    closure = _closure(core, root)
+    u_nodes = [n for n in closure if core.kind[n] == K_U]
+    mark_of = {u: i for i, u in enumerate(u_nodes)}
+    all_marks = (1 << len(u_nodes)) - 1
+    is_u = {n: core.kind[n] == K_U for n in closure}
+
+    def step(mask: int, letter: int) -> list[tuple[int, int]]:
+        options = [(0, all_marks)]
+        for q in bits(mask):
+            moves = alt.delta(q, letter)
+            if not moves:
+                return []
+            me = 1 << q
+            clear = ~(1 << mark_of[q]) if is_u[q] else -1
+            options = _dominated_free(
+                [
+                    (t | tq, m & clear if tq & me else m)
+                    for t, m in options
+                    for tq in moves
+                ]
+            )
+        return options
+
+    init_dnf = alt.dnf(root)
+    masks: list[int] = []
+    index: dict[int, int] = {}
+    rows: list[list[list[tuple[int, int]]]] = []
+
+    def state(mask: int) -> int:
+        if mask not in index:
+            index[mask] = len(masks)
+            masks.append(mask)
+            rows.append([])
+        return index[mask]
+
+    if len(init_dnf) == 1:
+        state(init_dnf[0])
+    else:  # a disjunction: one pseudo-initial state with the union of the clauses' moves
+        index[-1] = 0
+        masks.append(-1)
+        rows.append([])
+    q = 0
+    while q < len(masks):
+        mask = masks[q]
+        row = []
+        for letter in letters:
+            if mask == -1:
+                opts = _dominated_free(
+                    [(t, all_marks) for c in init_dnf for t, _ in step(c, letter)]
+                )
+            else:
+                opts = step(mask, letter)
+            row.append([(state(t), m) for t, m in opts])
+        rows[q] = row
+        q += 1
+
+    n = len(masks)
+    graph = [sorted({t for row in rows[s] for t, _ in row}) for s in range(n)]
+
+    def good(comp: list[int]) -> bool:
+        inside = set(comp)
+        seen = 0
+        for s in comp:
+            for row in rows[s]:
+                for t, m in row:
+                    if t in inside:
+                        seen |= m
+        has_edge = len(comp) > 1 or comp[0] in graph[comp[0]]
+        return has_edge and seen == all_marks
+
+    live = live_states(n, graph, good)
+    live[0] = True  # keep the initial state even when the language is empty
+    renum = {old: new for new, old in enumerate(s for s in range(n) if live[s])}
+    succ = tuple(
+        tuple(
+            tuple((renum[t], m) for t, m in rows[s][letter] if live[t]) for letter in letters
+        )
+        for s in renum
+    )
+    names = [_state_name(core, root, masks[s]) for s in renum]
+    return TGBA(
+        atoms=core.atoms,
+        names=unique_names(names),
+        masks=tuple(masks[s] for s in renum),
+        initial=0,
+        succ=succ,
+        num_marks=len(u_nodes),
+    )
+
+
+def _state_name(core: Core, root: int, mask: int) -> str:
+    if mask == -1:
+        return core.name(root)
+    return to_text(core.clause_formula(mask))
+
+
+def degeneralize(tgba: TGBA) -> NBA:
+    """Step 3: the counter construction (level k = all marks seen = accepting)."""
+    k = tgba.num_marks
+    letters = range(1 << len(tgba.atoms))
+    if k == 0:  # no U-subformula: every infinite run accepts
+        succ = tuple(tuple(tuple(t for t, _ in row) for row in s) for s in tgba.succ)
+        acc = frozenset(range(len(succ)))
+        return _trim(NBA(atoms=tgba.atoms, names=tgba.names, initial=0, succ=succ, accepting=acc))
+    pairs: list[tuple[int, int]] = [(tgba.initial, 0)]
+    index = {pairs[0]: 0}
+    rows: list[tuple[tuple[int, ...], ...]] = []
+    q = 0
+    while q < len(pairs):
+        s, level = pairs[q]
+        start = 0 if level == k else level
+        row = []
+        for letter in letters:
+            targets = []
+            for t, m in tgba.succ[s][letter]:
+                j = start
+                while j < k and m >> j & 1:
+                    j += 1
+                key = (t, j)
+                if key not in index:
+                    index[key] = len(pairs)
+                    pairs.append(key)
+                targets.append(index[key])
+            row.append(tuple(sorted(set(targets))))
+        rows.append(tuple(row))
+        q += 1
+    acc = frozenset(i for i, (_, level) in enumerate(pairs) if level == k)
+    raw = NBA(atoms=tgba.atoms, names=(), initial=0, succ=tuple(rows), accepting=acc)
+    nba, keep = _trim_keep(raw, len(pairs))
+    # the level is part of the name only where one TGBA state survives at several levels
+    count: dict[int, int] = {}
+    for old in keep:
+        count[pairs[old][0]] = count.get(pairs[old][0], 0) + 1
+    names = []
+    for old in keep:
+        s, level = pairs[old]
+        names.append(tgba.names[s] if count[s] == 1 else f"{tgba.names[s]} [{level}]")
+    return NBA(
+        atoms=nba.atoms,
+        names=tuple(names),
+        initial=nba.initial,
+        succ=nba.succ,
+        accepting=nba.accepting,
+    )
+
+
+def _trim(nba: NBA) -> NBA:
+    """Remove the states from which no accepting cycle is reachable (the initial one stays)."""
+    trimmed, keep = _trim_keep(nba, len(nba.succ))
+    return NBA(
+        atoms=nba.atoms,
+        names=tuple(nba.names[s] for s in keep),
+        initial=trimmed.initial,
+        succ=trimmed.succ,
+        accepting=trimmed.accepting,
+    )
+
+
+def _trim_keep(nba: NBA, n: int) -> tuple[NBA, list[int]]:
+    """The trimmed automaton without names, and the old numbers of the states kept."""
+    graph = [sorted({t for ts in row for t in ts}) for row in nba.succ]
+
+    def good(comp: list[int]) -> bool:
+        has_cycle = len(comp) > 1 or comp[0] in graph[comp[0]]
+        return has_cycle and any(v in nba.accepting for v in comp)
+
+    live = live_states(n, graph, good)
+    live[nba.initial] = True
+    keep = [s for s in range(n) if live[s]]
+    renum = {old: new for new, old in enumerate(keep)}
+    succ = tuple(
+        tuple(tuple(renum[t] for t in ts if live[t]) for ts in nba.succ[s]) for s in keep
+    )
+    trimmed = NBA(
+        atoms=nba.atoms,
+        names=(),
+        initial=renum[nba.initial],
+        succ=succ,
+        accepting=frozenset(renum[s] for s in nba.accepting if live[s]),
+    )
+    return trimmed, keep
+
+
+@functools.lru_cache(maxsize=512)
+def tgba_of(formula: Formula, negate: bool = False) -> TGBA:
+    """The TGBA of `formula` (or of its negation), memoised: to_ldba and to_dfa share it."""
+    core, root = core_of(formula, negate)
+    return build_tgba(core, root)
+
+
+def nba_of(formula: Formula, negate: bool = False) -> NBA:
+    return degeneralize(tgba_of(formula, negate))
