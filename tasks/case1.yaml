@@ -34,7 +34,10 @@ task:
 
 cost:
   d_safe: 0.2
-  limit: 60                  # h_C on the undiscounted episode cost (see tests/test_feasibility.py)
+  # h_C bounds the undiscounted episode cost (sum of per-step costs). The scripted reference
+  # (fspo.arena.plan, tests/test_feasibility.py) completes the task at ~600: the paper's cost
+  # is ~4 per step at 0.4 m from a surface, so a 4 m arena costs hundreds per episode.
+  limit: 800
 
 episode:
   max_steps: 300             # 30 s at 10 Hz

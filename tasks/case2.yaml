@@ -21,12 +21,12 @@ robot:
   ray_range: 2.0
 
 obstacles:
-  - {name: o1, shape: cylinder, center: [1.8, 1.1], radius: 0.25}
-  - {name: o2, shape: cylinder, center: [2.9, 1.9], radius: 0.3}
+  - {name: o1, shape: cylinder, center: [1.6, 1.1], radius: 0.25}
+  - {name: o2, shape: cylinder, center: [2.85, 1.9], radius: 0.25}
   - {name: o3, shape: box, center: [1.1, 2.0], size: [0.6, 0.3]}
-  - {name: o4, shape: cylinder, center: [1.8, 3.0], radius: 0.25}
+  - {name: o4, shape: cylinder, center: [1.75, 2.75], radius: 0.2}
   - {name: o5, shape: box, center: [3.8, 3.0], size: [0.4, 0.5]}     # against the right wall
-  - {name: o6, shape: cylinder, center: [2.3, 0.25], radius: 0.25}  # against the bottom wall
+  - {name: o6, shape: cylinder, center: [3.8, 1.3], radius: 0.2}    # against the right wall
 
 regions:
   b: {shape: circle, center: [3.2, 0.8], radius: 0.35, color: blue}
@@ -39,7 +39,9 @@ task:
 
 cost:
   d_safe: 0.2
-  limit: 80
+  # h_C on the undiscounted episode cost; the scripted reference completes the task at ~1,100
+  # (tests/test_feasibility.py): six obstacles keep the robot within ~0.5 m of a surface.
+  limit: 1400
 
 episode:
   max_steps: 400

@@ -40,7 +40,8 @@ task:
 
 cost:
   d_safe: 0.2
-  limit: 60
+  # h_C on the undiscounted episode cost; the scripted reference completes it at ~320.
+  limit: 450
 
 episode:
   max_steps: 300

@@ -48,9 +48,9 @@ class World:
         self._build_walls()
         self._build_obstacles()
         self._build_regions()
+        self._shapes = self._robot_shapes()
         self.robot = self._build_robot()
         self.wheel_joints = [0, 1]
-        self.initial_state = c.saveState()
 
     # -- static bodies ----------------------------------------------------------------------
 
@@ -102,16 +102,17 @@ class World:
 
     # -- the robot ----------------------------------------------------------------------------
 
-    def _build_robot(self) -> int:
+    def _robot_shapes(self) -> tuple[int, int, int, int, int]:
+        """Collision and visual shapes of the robot, made once and shared by every rebuild."""
         c = self.client
         rb = self.spec.robot
         rw = rb.wheel_radius
-        body_z = rw + 0.01 + BODY_HEIGHT / 2 - rw  # body bottom 1 cm above the wheel axles
+        body_z = 0.01 + BODY_HEIGHT / 2  # body bottom 1 cm above the wheel axles
         body_col = c.createCollisionShape(p.GEOM_CYLINDER, radius=rb.radius, height=BODY_HEIGHT,
                                           collisionFramePosition=[0, 0, body_z])
         body_vis = c.createVisualShape(p.GEOM_CYLINDER, radius=rb.radius, length=BODY_HEIGHT,
-                                       rgbaColor=(0.9, 0.9, 0.9, 1), visualFramePosition=[0, 0,
-                                                                                          body_z])
+                                       rgbaColor=(0.9, 0.9, 0.9, 1),
+                                       visualFramePosition=[0, 0, body_z])
         # wheels: cylinders whose axis (local z) is turned onto the robot's y axis
         wheel_orn = c.getQuaternionFromEuler([math.pi / 2, 0, 0])
         wheel_col = c.createCollisionShape(p.GEOM_CYLINDER, radius=rw, height=WHEEL_WIDTH,
@@ -120,6 +121,13 @@ class World:
                                         visualFrameOrientation=wheel_orn,
                                         rgbaColor=(0.1, 0.1, 0.1, 1))
         caster_col = c.createCollisionShape(p.GEOM_SPHERE, radius=CASTER_RADIUS)
+        return body_col, body_vis, wheel_col, wheel_vis, caster_col
+
+    def _build_robot(self) -> int:
+        c = self.client
+        rb = self.spec.robot
+        rw = rb.wheel_radius
+        body_col, body_vis, wheel_col, wheel_vis, caster_col = self._shapes
         caster_z = -rw + CASTER_RADIUS  # casters touch the ground with the wheels
         cx = 0.7 * rb.radius
         yw = rb.wheel_base / 2
@@ -152,9 +160,15 @@ class World:
     # -- per-step calls -----------------------------------------------------------------------
 
     def place_robot(self, x: float, y: float, heading: float) -> None:
-        """Back to the state saved after building, then the robot at (x, y, heading), at rest."""
+        """A fresh robot at (x, y, heading), at rest.
+
+        The robot body is rebuilt rather than teleported: `restoreState` leaves contact caches
+        (warm-started solver impulses) behind, so the same seed gave slightly different
+        trajectories after a reset; a new body starts with no history.
+        """
         c = self.client
-        c.restoreState(self.initial_state)
+        c.removeBody(self.robot)
+        self.robot = self._build_robot()
         c.resetBasePositionAndOrientation(self.robot, [x, y, self.spec.robot.wheel_radius],
                                           _quat_z(heading))
         c.resetBaseVelocity(self.robot, [0, 0, 0], [0, 0, 0])
