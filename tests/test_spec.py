@@ -1,0 +1,253 @@
+"""Task-file validation: each mistake gives one SpecError naming file, line and key."""
+
+from __future__ import annotations
+
+import dataclasses
+import warnings
+from pathlib import Path
+
+import pytest
+
+from fspo.arena.spec import SpecError, SpecWarning, TaskSpec, load_task
+
+BASE = """\
+arena:
+  size: [4.0, 4.0]
+robot:
+  radius: 0.15
+  start: {position: [0.8, 0.8], heading: 0.0}
+obstacles:
+  - {name: c1, shape: cylinder, center: [2.0, 2.0], radius: 0.3}
+  - {name: k1, shape: box, center: [3.0, 1.0], size: [0.4, 0.4]}
+regions:
+  b: {shape: circle, center: [3.0, 3.0], radius: 0.3, color: blue}
+  y: {shape: rect, center: [1.0, 3.0], size: [0.5, 0.5], color: yellow}
+task:
+  formula: "(!y U b) & F y"
+  rewards: {r0: -1, r1: 20, r2: 20}
+cost:
+  d_safe: 0.2
+  limit: 500
+episode:
+  max_steps: 300
+"""
+
+
+def write(tmp_path: Path, text: str) -> Path:
+    p = tmp_path / "task.yaml"
+    p.write_text(text)
+    return p
+
+
+def line_of(text: str, needle: str) -> int:
+    """1-based line of the first line containing `needle` (the independent answer)."""
+    for i, ln in enumerate(text.splitlines(), 1):
+        if needle in ln:
+            return i
+    raise AssertionError(needle)
+
+
+def expect_error(tmp_path: Path, text: str, needle: str, *words: str) -> str:
+    p = write(tmp_path, text)
+    with pytest.raises(SpecError) as exc:
+        load_task(p)
+    msg = str(exc.value)
+    assert msg.startswith(f"{p}:{line_of(text, needle)}:"), msg
+    for w in words:
+        assert w in msg, msg
+    return msg
+
+
+def test_base_loads_into_frozen_dataclasses(tmp_path: Path) -> None:
+    spec = load_task(write(tmp_path, BASE))
+    assert isinstance(spec, TaskSpec)
+    assert spec.arena.width == 4.0 and spec.robot.radius == 0.15
+    assert [o.shape for o in spec.obstacles] == ["cylinder", "box"]
+    assert [r.name for r in spec.regions] == ["b", "y"]
+    assert spec.task.formula == "(!y U b) & F y"
+    assert spec.task.rewards.progress[:2] == (20.0, 20.0)
+    assert spec.cost.limit == 500 and spec.episode.max_steps == 300
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        spec.seed = 3  # type: ignore[misc]
+
+
+def test_unknown_key_with_suggestion(tmp_path: Path) -> None:
+    text = BASE.replace("  radius: 0.15\n", "  radus: 0.15\n")
+    expect_error(tmp_path, text, "radus:", "robot.radus", "did you mean 'radius'")
+
+
+def test_unknown_top_level_key(tmp_path: Path) -> None:
+    text = BASE + "phisics: {substeps: 2}\n"
+    expect_error(tmp_path, text, "phisics:", "phisics", "did you mean 'physics'")
+
+
+def test_wrong_type(tmp_path: Path) -> None:
+    text = BASE.replace("  radius: 0.15\n", "  radius: big\n")
+    expect_error(tmp_path, text, "radius: big", "robot.radius", "expected a number")
+
+
+def test_out_of_range(tmp_path: Path) -> None:
+    text = BASE.replace("  max_steps: 300\n", "  max_steps: 0\n")
+    expect_error(tmp_path, text, "max_steps: 0", "episode.max_steps", ">= 1")
+
+
+def test_bad_pair(tmp_path: Path) -> None:
+    text = BASE.replace("size: [4.0, 4.0]", "size: [4.0]")
+    expect_error(tmp_path, text, "size: [4.0]", "arena.size", "pair")
+
+
+def test_formula_atom_without_region(tmp_path: Path) -> None:
+    text = BASE.replace('"(!y U b) & F y"', '"(!y U b) & F g"')
+    expect_error(tmp_path, text, "formula:", "task.formula", "g name no region")
+
+
+def test_formula_syntax_error_has_caret(tmp_path: Path) -> None:
+    text = BASE.replace('"(!y U b) & F y"', '"(!y U b) & & F y"')
+    msg = expect_error(tmp_path, text, "formula:", "task.formula", "syntax error")
+    assert "^" in msg  # the parser's caret under the offending text
+
+
+def test_unused_region_warns(tmp_path: Path) -> None:
+    text = BASE.replace('"(!y U b) & F y"', '"F b"')
+    p = write(tmp_path, text)
+    with pytest.warns(SpecWarning) as rec:
+        spec = load_task(p)
+    msgs = [str(w.message) for w in rec]
+    assert any(m.startswith(f"{p}:{line_of(text, '  y:')}:") and "regions.y" in m for m in msgs)
+    assert spec.warnings and "never uses" in spec.warnings[0]
+
+
+def test_obstacle_outside_arena(tmp_path: Path) -> None:
+    text = BASE.replace("center: [3.0, 1.0], size", "center: [3.9, 1.0], size")
+    expect_error(tmp_path, text, "name: k1", "obstacle 'k1'", "outside the arena")
+
+
+def test_region_outside_arena(tmp_path: Path) -> None:
+    text = BASE.replace("center: [3.0, 3.0], radius: 0.3", "center: [3.9, 3.0], radius: 0.3")
+    expect_error(tmp_path, text, "  b:", "regions.b", "outside the arena")
+
+
+def test_start_inside_obstacle(tmp_path: Path) -> None:
+    text = BASE.replace("position: [0.8, 0.8]", "position: [2.1, 2.0]")
+    expect_error(tmp_path, text, "start:", "robot.start", "overlaps an obstacle")
+
+
+def test_start_touching_wall(tmp_path: Path) -> None:
+    text = BASE.replace("position: [0.8, 0.8]", "position: [0.1, 0.8]")
+    expect_error(tmp_path, text, "start:", "robot.start", "overlaps an obstacle or wall")
+
+
+def test_start_region_without_free_space(tmp_path: Path) -> None:
+    # a start region entirely covered by the cylinder c1 (radius 0.3 at (2, 2))
+    text = BASE.replace(
+        "  start: {position: [0.8, 0.8], heading: 0.0}\n",
+        "  start_region: {shape: circle, center: [2.0, 2.0], radius: 0.2}\n",
+    )
+    expect_error(tmp_path, text, "start_region:", "robot.start_region", "no free space")
+
+
+def test_start_region_with_free_space_loads(tmp_path: Path) -> None:
+    text = BASE.replace(
+        "  start: {position: [0.8, 0.8], heading: 0.0}\n",
+        "  start_region: {shape: rect, center: [0.8, 0.8], size: [0.6, 0.6]}\n",
+    )
+    spec = load_task(write(tmp_path, text))
+    assert spec.robot.start is None and spec.robot.start_region is not None
+
+
+def test_narrow_gap_warns(tmp_path: Path) -> None:
+    # a second cylinder 0.25 m from c1's surface: narrower than 2 * 0.15 + 0.1 = 0.4
+    text = BASE.replace(
+        "  - {name: k1,",
+        "  - {name: c2, shape: cylinder, center: [2.85, 2.0], radius: 0.3}\n  - {name: k1,",
+    )
+    p = write(tmp_path, text)
+    with pytest.warns(SpecWarning) as rec:
+        load_task(p)
+    msgs = [str(w.message) for w in rec]
+    hit = [m for m in msgs if "gap" in m]
+    assert hit and hit[0].startswith(f"{p}:{line_of(text, 'name: c2')}:"), msgs
+    assert "0.250 m" in hit[0]
+
+
+def test_gap_to_wall_warns(tmp_path: Path) -> None:
+    # box k1 spans x in [3.5, 3.7]: 0.3 m from the wall at x = 4
+    text = BASE.replace("center: [3.0, 1.0], size: [0.4, 0.4]", "center: [3.6, 1.0], size: [0.2, 0.4]")
+    with pytest.warns(SpecWarning, match="gap to the wall is 0.300 m"):
+        load_task(write(tmp_path, text))
+
+
+def test_wide_gaps_do_not_warn(tmp_path: Path) -> None:
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        load_task(write(tmp_path, BASE))
+
+
+def test_violation_default_is_r0_times_horizon(tmp_path: Path) -> None:
+    spec = load_task(write(tmp_path, BASE))
+    assert spec.task.rewards.violation == -1.0 * 300
+
+
+def test_violation_better_than_surviving_is_rejected(tmp_path: Path) -> None:
+    text = BASE.replace("{r0: -1, r1: 20, r2: 20}", "{r0: -1, r1: 20, r2: 20, violation: -20}")
+    expect_error(tmp_path, text, "rewards:", "task.rewards.violation", "violate on purpose")
+
+
+def test_violation_rule_never_pays_to_violate(tmp_path: Path) -> None:
+    """Every accepted violation reward makes violating at step k no better than surviving T steps,
+    for discounts 0.9..1 (return of r0 for k-1 steps plus the violation vs r0 for T steps)."""
+    for r0, steps, v in ((-1.0, 300, -300.0), (-0.5, 100, -60.0), (-2.0, 50, -100.0)):
+        text = BASE.replace("{r0: -1, r1: 20, r2: 20}", f"{{r0: {r0}, violation: {v}}}").replace(
+            "max_steps: 300", f"max_steps: {steps}")
+        rw = load_task(write(tmp_path, text)).task.rewards
+        for gamma in (0.9, 0.99, 1.0):
+            survive = sum(rw.r0 * gamma**t for t in range(steps))
+            for k in range(1, steps + 1):
+                violate = sum(rw.r0 * gamma**t for t in range(k - 1)) + gamma ** (k - 1) * v
+                assert violate <= survive + 1e-9
+
+
+def test_broken_yaml_names_the_line(tmp_path: Path) -> None:
+    text = BASE.replace("  d_safe: 0.2\n", "  d_safe: [0.2\n")
+    p = write(tmp_path, text)
+    with pytest.raises(SpecError, match="broken YAML") as exc:
+        load_task(p)
+    assert str(exc.value).startswith(f"{p}:")
+
+
+def test_missing_regions(tmp_path: Path) -> None:
+    start = BASE.index("regions:")
+    text = BASE[:start] + BASE[BASE.index("task:"):]
+    with pytest.raises(SpecError, match="regions: missing"):
+        load_task(write(tmp_path, text))
+
+
+def test_bad_colour_suggests(tmp_path: Path) -> None:
+    text = BASE.replace("color: blue", "color: bleu")
+    expect_error(tmp_path, text, "  b:", "regions.b.color", "did you mean 'blue'")
+
+
+def test_mapping_source() -> None:
+    import yaml
+
+    spec = load_task(yaml.safe_load(BASE))
+    assert spec.source == "<mapping>" and spec.regions[0].name == "b"
+
+
+def test_shipped_tasks_load_without_warnings() -> None:
+    root = Path(__file__).resolve().parents[1] / "tasks"
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        for name in ("case1", "case2", "delivery"):
+            spec = load_task(root / f"{name}.yaml")
+            assert spec.task.rewards.violation <= spec.task.rewards.r0 * spec.episode.max_steps
+
+
+def test_spec_module_is_light() -> None:
+    import subprocess
+    import sys
+
+    code = ("import sys, fspo.arena.spec; "
+            "print([m for m in ('torch', 'pybullet') if m in sys.modules])")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "[]"
