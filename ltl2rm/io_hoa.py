@@ -1,0 +1,362 @@
+"""HOA v1 (Hanoi Omega-Automata, https://adl.github.io/hoaf/) writers and a small reader.
+
+`ldba_to_hoa(ldba)`: HOA has no epsilon-moves, so, as Owl does, they are eliminated: each
+state of the initial component also gets the edges of its epsilon-successors. The result is
+an equivalent nondeterministic Buchi automaton (an epsilon-move is always followed by a
+letter read in the accepting component, and no run ends in epsilon-moves), and it stays
+limit-deterministic: the accepting component keeps its deterministic edges and every state
+reachable from an accepting state lies in it (`properties: semi-deterministic`, the name
+Spot uses). A `comment:` header says so.
+
+`dfa_to_hoa(dfa)`: the minimal DFA read on infinite words, as a deterministic weak Buchi
+automaton (`acc-name: Buchi`, `Acceptance: 1 Inf(0)`, accepting states marked `{0}`).
+
+Atoms are listed in `AP:` in the automaton's (sorted) order, so HOA atom i is bit i of a
+letter; labels are `ltl2rm.guards.guard_to_hoa`. `parse_hoa(text)` reads back the subset of
+HOA these writers produce (explicit labels, state-based Buchi acceptance, one initial state
+or several, no aliases) and is used to check the round trip.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterable
+from dataclasses import dataclass
+
+from ltl2rm.automata import DFA, LDBA, Edge, all_letters_guard
+from ltl2rm.guards import guard_to_hoa
+
+TOOL = '"ltl2rm" "0.1"'
+
+
+def _quote(s: str) -> str:
+    return '"' + s.replace("\\", "\\\\").replace('"', '\\"') + '"'
+
+
+def _complete(edges: Iterable[Edge], n: int, full: int) -> bool:
+    union = [0] * n
+    for e in edges:
+        union[e.source] |= e.guard
+    return all(u == full for u in union)
+
+
+def _deterministic(edges: Iterable[Edge], n: int) -> bool:
+    union = [0] * n
+    for e in edges:
+        if union[e.source] & e.guard:
+            return False
+        union[e.source] |= e.guard
+    return True
+
+
+def _sccs(n: int, succ: list[set[int]]) -> list[set[int]]:
+    """Strongly connected components (iterative Tarjan)."""
+    index: dict[int, int] = {}
+    low: dict[int, int] = {}
+    on_stack: set[int] = set()
+    stack: list[int] = []
+    comps: list[set[int]] = []
+    counter = 0
+    for root in range(n):
+        if root in index:
+            continue
+        work = [(root, iter(sorted(succ[root])))]
+        index[root] = low[root] = counter
+        counter += 1
+        stack.append(root)
+        on_stack.add(root)
+        while work:
+            v, it = work[-1]
+            nxt = next(it, None)
+            if nxt is None:
+                work.pop()
+                if work:
+                    low[work[-1][0]] = min(low[work[-1][0]], low[v])
+                if low[v] == index[v]:
+                    comp = set()
+                    while True:
+                        w = stack.pop()
+                        on_stack.discard(w)
+                        comp.add(w)
+                        if w == v:
+                            break
+                    comps.append(comp)
+            elif nxt not in index:
+                index[nxt] = low[nxt] = counter
+                counter += 1
+                stack.append(nxt)
+                on_stack.add(nxt)
+                work.append((nxt, iter(sorted(succ[nxt]))))
+            elif nxt in on_stack:
+                low[v] = min(low[v], index[nxt])
+    return comps
+
+
+def _weak(edges: Iterable[Edge], n: int, accepting: frozenset[int]) -> bool:
+    """HOA `weak`: every strongly connected component is all accepting or all rejecting."""
+    succ: list[set[int]] = [set() for _ in range(n)]
+    for e in edges:
+        succ[e.source].add(e.target)
+    return all(len({q in accepting for q in c}) == 1 for c in _sccs(n, succ))
+
+
+def _write(
+    *,
+    name: str,
+    states: tuple[str, ...],
+    atoms: tuple[str, ...],
+    initial: int,
+    edges: tuple[Edge, ...],
+    accepting: frozenset[int],
+    properties: list[str],
+    comment: str | None,
+) -> str:
+    lines = ["HOA: v1", f"name: {_quote(name)}", f"tool: {TOOL}"]
+    if comment:
+        lines.append(f"comment: {_quote(comment)}")
+    lines += [
+        f"States: {len(states)}",
+        f"Start: {initial}",
+        "AP: " + " ".join([str(len(atoms)), *(_quote(a) for a in atoms)]),
+        "acc-name: Buchi",
+        "Acceptance: 1 Inf(0)",
+        "properties: " + " ".join(properties),
+        "--BODY--",
+    ]
+    by_source: dict[int, list[Edge]] = {}
+    for e in edges:
+        by_source.setdefault(e.source, []).append(e)
+    for q, label in enumerate(states):
+        acc = " {0}" if q in accepting else ""
+        lines.append(f"State: {q} {_quote(label)}{acc}")
+        for e in sorted(by_source.get(q, []), key=lambda e: e.target):
+            lines.append(f"{guard_to_hoa(e.guard, atoms)} {e.target}")
+    lines.append("--END--")
+    return "\n".join(lines) + "\n"
+
+
+def eliminate_epsilon(ldba: LDBA) -> tuple[Edge, ...]:
+    """The LDBA's edges plus, for each epsilon-move q -> d, d's edges copied onto q (merged)."""
+    guards: dict[tuple[int, int], int] = {(e.source, e.target): e.guard for e in ldba.edges}
+    for q, d in ldba.epsilon:
+        for e in ldba.edges:
+            if e.source == d:
+                guards[q, e.target] = guards.get((q, e.target), 0) | e.guard
+    return tuple(Edge(s, t, g) for (s, t), g in sorted(guards.items()))
+
+
+def ldba_to_hoa(ldba: LDBA) -> str:
+    """The LDBA as an HOA Buchi automaton, epsilon-moves eliminated (see module docstring)."""
+    n = len(ldba.states)
+    edges = eliminate_epsilon(ldba)
+    props = ["trans-labels", "explicit-labels", "state-acc"]
+    if _deterministic(edges, n):
+        props.append("deterministic")
+    props.append("semi-deterministic")  # the accepting component stays deterministic
+    if _complete(edges, n, all_letters_guard(ldba.atoms)):
+        props.append("complete")
+    comment = None
+    if ldba.epsilon:
+        comment = (
+            f"LDBA with {len(ldba.epsilon)} epsilon-moves eliminated: each initial-component "
+            "state also has the edges of its epsilon-successors; accepting component "
+            f"{{{', '.join(map(str, sorted(ldba.accepting_component)))}}}"
+        )
+    return _write(
+        name=ldba.formula,
+        states=ldba.states,
+        atoms=ldba.atoms,
+        initial=ldba.initial,
+        edges=edges,
+        accepting=ldba.accepting,
+        properties=props,
+        comment=comment,
+    )
+
+
+def dfa_to_hoa(dfa: DFA) -> str:
+    """The DFA as a deterministic (weak) Buchi automaton."""
+    n = len(dfa.states)
+    edges = dfa.edges()
+    props = ["trans-labels", "explicit-labels", "state-acc", "deterministic", "complete"]
+    if _weak(edges, n, dfa.accepting):
+        props.append("weak")
+    return _write(
+        name=dfa.formula,
+        states=dfa.states,
+        atoms=dfa.atoms,
+        initial=dfa.initial,
+        edges=edges,
+        accepting=dfa.accepting,
+        properties=props,
+        comment=None,
+    )
+
+
+# ---------------------------------------------------------------- reading
+
+
+@dataclass(frozen=True, kw_only=True)
+class HoaAutomaton:
+    """What `parse_hoa` reads: a state-based Buchi automaton with guards as letter sets."""
+
+    name: str
+    atoms: tuple[str, ...]
+    states: tuple[str, ...]
+    initial: tuple[int, ...]
+    edges: tuple[Edge, ...]
+    accepting: frozenset[int]
+    acceptance: str
+    acc_name: str
+    properties: frozenset[str]
+    headers: tuple[tuple[str, str], ...]
+
+    def successors(self, q: int, letter: int) -> frozenset[int]:
+        return frozenset(e.target for e in self.edges if e.source == q and e.admits(letter))
+
+
+_TOKEN = re.compile(
+    r'\s+|/\*.*?\*/|(?P<str>"(?:[^"\\]|\\.)*")|(?P<label>\[[^\]]*\])|(?P<acc>\{[^}]*\})'
+    r"|(?P<head>[A-Za-z_][\w-]*:)|(?P<sep>--BODY--|--END--)|(?P<word>[^\s\"\[{]+)",
+    re.S,
+)
+
+
+def _tokens(text: str) -> list[tuple[str, str]]:
+    out, pos = [], 0
+    while pos < len(text):
+        m = _TOKEN.match(text, pos)
+        if not m:
+            raise ValueError(f"HOA: cannot read {text[pos:pos + 20]!r}")
+        pos = m.end()
+        if m.lastgroup:
+            out.append((m.lastgroup, m.group(m.lastgroup)))
+    return out
+
+
+def _unquote(s: str) -> str:
+    return re.sub(r"\\(.)", r"\1", s[1:-1])
+
+
+def label_to_guard(label: str, n_atoms: int) -> int:
+    """The set of letters a HOA label expression (`[0&!1 | t]`) admits."""
+    toks = re.findall(r"\d+|[tf!&|()]", label.strip()[1:-1])
+    if "".join(toks) != re.sub(r"\s", "", label.strip()[1:-1]):
+        raise ValueError(f"HOA: unsupported label {label!r}")
+    full = (1 << (1 << n_atoms)) - 1
+    pos = 0
+
+    def atom_guard(i: int) -> int:
+        if i >= n_atoms:
+            raise ValueError(f"HOA: label {label!r} names atom {i} of {n_atoms}")
+        return sum(1 << letter for letter in range(1 << n_atoms) if letter >> i & 1)
+
+    def disj() -> int:
+        nonlocal pos
+        g = conj()
+        while pos < len(toks) and toks[pos] == "|":
+            pos += 1
+            g |= conj()
+        return g
+
+    def conj() -> int:
+        nonlocal pos
+        g = neg()
+        while pos < len(toks) and toks[pos] == "&":
+            pos += 1
+            g &= neg()
+        return g
+
+    def neg() -> int:
+        nonlocal pos
+        if pos >= len(toks):
+            raise ValueError(f"HOA: label {label!r} ends early")
+        t = toks[pos]
+        pos += 1
+        if t == "!":
+            return full & ~neg()
+        if t == "(":
+            g = disj()
+            if pos >= len(toks) or toks[pos] != ")":
+                raise ValueError(f"HOA: unbalanced label {label!r}")
+            pos += 1
+            return g
+        if t == "t":
+            return full
+        if t == "f":
+            return 0
+        if t.isdigit():
+            return atom_guard(int(t))
+        raise ValueError(f"HOA: unexpected {t!r} in label {label!r}")
+
+    g = disj()
+    if pos != len(toks):
+        raise ValueError(f"HOA: trailing text in label {label!r}")
+    return g
+
+
+def parse_hoa(text: str) -> HoaAutomaton:
+    """Read one automaton in the HOA subset the writers above produce."""
+    toks = _tokens(text)
+    if toks[:2] != [("head", "HOA:"), ("word", "v1")]:
+        raise ValueError("HOA: the document must start with `HOA: v1`")
+    i = 2
+    headers: list[tuple[str, str]] = []
+    values: dict[str, list[str]] = {}
+    while i < len(toks) and toks[i] != ("sep", "--BODY--"):
+        kind, head = toks[i]
+        if kind != "head":
+            raise ValueError(f"HOA: expected a header name, got {head!r}")
+        i += 1
+        vals = []
+        while i < len(toks) and toks[i][0] not in ("head", "sep"):
+            vals.append(toks[i][1])
+            i += 1
+        headers.append((head[:-1], " ".join(vals)))
+        values.setdefault(head[:-1], []).extend(vals)
+    if i >= len(toks):
+        raise ValueError("HOA: missing --BODY--")
+    i += 1
+    n = int(values["States"][0])
+    ap = values.get("AP", ["0"])
+    atoms = tuple(_unquote(a) for a in ap[1:])
+    if len(atoms) != int(ap[0]):
+        raise ValueError("HOA: AP count does not match the names")
+    names = [""] * n
+    accepting: set[int] = set()
+    guards: dict[tuple[int, int], int] = {}
+    q = -1
+    while toks[i] != ("sep", "--END--"):
+        kind, val = toks[i]
+        if (kind, val) == ("head", "State:"):
+            q = int(toks[i + 1][1])
+            i += 2
+            if i < len(toks) and toks[i][0] == "str":
+                names[q] = _unquote(toks[i][1])
+                i += 1
+            if i < len(toks) and toks[i][0] == "acc":
+                if "0" in toks[i][1][1:-1].split():
+                    accepting.add(q)
+                i += 1
+        elif kind == "label":
+            if q < 0:
+                raise ValueError("HOA: an edge before the first State:")
+            target = int(toks[i + 1][1])
+            g = label_to_guard(val, len(atoms))
+            if g:
+                guards[q, target] = guards.get((q, target), 0) | g
+            i += 2
+        else:
+            raise ValueError(f"HOA: unexpected {val!r} in the body")
+    return HoaAutomaton(
+        name=_unquote(values["name"][0]) if "name" in values else "",
+        atoms=atoms,
+        states=tuple(names),
+        initial=tuple(int(s) for s in values.get("Start", [])),
+        edges=tuple(Edge(s, t, g) for (s, t), g in sorted(guards.items())),
+        accepting=frozenset(accepting),
+        acceptance=" ".join(values.get("Acceptance", [])),
+        acc_name=" ".join(values.get("acc-name", [])),
+        properties=frozenset(values.get("properties", [])),
+        headers=tuple(headers),
+    )
