@@ -13,6 +13,7 @@ acting on the policy).
 
 from __future__ import annotations
 
+import copy
 from dataclasses import dataclass
 
 import torch
@@ -63,7 +64,8 @@ class Multiplier:
         return self.value
 
     def state_dict(self) -> dict:
-        return {"value": self.param.detach().clone(), "opt": self.opt.state_dict()}
+        # deep copy: Adam hands out its live state tensors, which a loader would share
+        return {"value": self.param.detach().clone(), "opt": copy.deepcopy(self.opt.state_dict())}
 
     def load_state_dict(self, state: dict) -> None:
         with torch.no_grad():

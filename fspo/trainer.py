@@ -236,6 +236,7 @@ class Trainer:
         self.all_safe = 0
         self.rollout = Rollout(cfg.num_steps, cfg.num_envs, self.obs_dim, self.act_dim)
         self.obs: np.ndarray | None = None
+        self.last_values = torch.zeros(cfg.num_envs, 3)  # V(s_T) after the rollout
 
     # -- checkpoints ---------------------------------------------------------------------------
 
@@ -319,16 +320,20 @@ class Trainer:
             self.obs, _ = self.envs.reset()
         ended: list[tuple[int, int, dict[str, Any]]] = []  # (t, env, row) closed this rollout
         ep_step = np.zeros((cfg.num_steps, n), dtype=np.int64)
+        finals: list[tuple[int, int, np.ndarray]] = []  # (t, env, info["final_obs"])
+        # pi_k's normaliser is fixed for the rollout and updated with it afterwards: every
+        # stored step is normalised alike, and the loop does only what acting needs (speed).
+        norm = self.policy.norm
+        n_mean = norm.mean.to(torch.float32)
+        n_inv = torch.rsqrt(norm.var + 1e-8).to(torch.float32)
+        clip = norm.clip
         for t in range(cfg.num_steps):
             raw = torch.as_tensor(np.asarray(self.obs, dtype=np.float32).reshape(n, -1))
-            self.policy.norm.update(raw)
-            o = self.policy.norm(raw)
+            o = ((raw - n_mean) * n_inv).clamp_(-clip, clip)
             mean, log_std = self.policy.actor(o)
             a = mean + torch.exp(log_std) * torch.randn_like(mean)
             ro.obs[t], ro.raw_obs[t], ro.actions[t] = o, raw, a
-            ro.logp[t] = gaussian_log_prob(mean, log_std, a)
             ro.mean[t], ro.log_std[t] = mean, log_std
-            ro.values[t] = self.critics(o)
             next_obs, reward, term, trunc, info = self.envs.step(self.to_env(a))
             term, trunc = np.asarray(term, dtype=bool), np.asarray(trunc, dtype=bool)
             done = term | trunc
@@ -341,14 +346,13 @@ class Trainer:
             ro.costs[t] = torch.as_tensor(cost, dtype=torch.float32)
             ro.terminated[t], ro.dones[t] = torch.as_tensor(term), torch.as_tensor(done)
             if done.any():
-                idx = np.flatnonzero(done)
-                fin = np.stack([np.asarray(info["final_obs"][i], np.float32).reshape(-1)
-                                for i in idx])
-                ro.final_values[t, idx] = self.critics(self.policy.norm(torch.as_tensor(fin)))
+                for i in np.flatnonzero(done):
+                    finals.append((t, int(i), np.asarray(info["final_obs"][i], np.float32)))
                 success = _info_array(info, "is_success", n, done, 0.0) > 0
                 violation = _info_array(info, "violation", n, done, 0.0) > 0
+            acc = self.acc
             for i in range(n):
-                acc, g = self.acc, cfg.gamma ** self.acc.length[i]
+                g = cfg.gamma ** acc.length[i]
                 ep_step[t, i] = acc.length[i]
                 acc.ret[i] += float(rm_reward[i])
                 acc.shaped[i] += float(reward[i])
@@ -369,6 +373,19 @@ class Trainer:
                     acc.reset(i)
             self.obs = next_obs
         self.global_step += cfg.num_steps * n
+        # Batched over the rollout: log pi_k(a|s), V(s_t), V(final_obs) with pi_k's normaliser.
+        ro.logp.copy_(gaussian_log_prob(ro.mean, ro.log_std, ro.actions))
+        ro.values.copy_(self.critics(ro.obs.reshape(-1, self.obs_dim)).reshape(
+            cfg.num_steps, n, 3))
+        ro.final_values.zero_()
+        if finals:
+            fin = torch.as_tensor(np.stack([f.reshape(-1) for _, _, f in finals]))
+            fv = self.critics(((fin - n_mean) * n_inv).clamp_(-clip, clip))
+            for k, (t, i, _) in enumerate(finals):
+                ro.final_values[t, i] = fv[k]
+        last = torch.as_tensor(np.asarray(self.obs, dtype=np.float32).reshape(n, -1))
+        self.last_values = self.critics(((last - n_mean) * n_inv).clamp_(-clip, clip))
+        norm.update(ro.raw_obs.reshape(-1, self.obs_dim))
         # D(s_t) = KL(pi_k(.|s_t) || pi_B(.|s_t)) (Sec. II-C), now that the rollout is complete.
         if self.baseline is not None:
             b_mean, b_log_std = self.baseline.dist_raw(ro.raw_obs.reshape(-1, self.obs_dim))
@@ -487,11 +504,7 @@ class Trainer:
 
     def update(self, rows: list[dict[str, Any]]) -> dict[str, float]:
         cfg, ro = self.cfg, self.rollout
-        with torch.no_grad():
-            o = self.policy.norm(torch.as_tensor(
-                np.asarray(self.obs, dtype=np.float32).reshape(cfg.num_envs, -1)))
-            last_values = self.critics(o)
-        b = ro.batch(last_values, cfg.gamma, cfg.gae_lambda)
+        b = ro.batch(self.last_values, cfg.gamma, cfg.gae_lambda)
         if rows:
             self.j_c = float(np.mean([r["discounted_cost"] for r in rows]))
             self.j_d = float(np.mean([r["discounted_div"] for r in rows]))
@@ -525,11 +538,17 @@ class Trainer:
         try:
             if resume and ck.exists():
                 st = load_checkpoint(ck)
-                if st["config"] != cfg.to_dict():
+                # --steps may grow on resume (extending a run); nothing else may change
+                same = {k: v for k, v in st["config"].items() if k != "total_steps"}
+                if same != {k: v for k, v in cfg.to_dict().items() if k != "total_steps"}:
+                    diff = sorted(k for k, v in cfg.to_dict().items()
+                                  if st["config"].get(k) != v and k != "total_steps")
                     raise TrainError(
-                        f"{ck}: was written with another configuration; resume with the same "
-                        f"arguments, or start a new run with --out DIR")
-                if st.get("done") and (self.run_dir / POLICY).exists():
+                        f"{ck}: was written with another configuration ({', '.join(diff)} "
+                        "differ); resume with the same arguments, or start a new run with "
+                        "--out NEW_DIR")
+                if (st["counters"]["global_step"] >= cfg.total_steps
+                        and (self.run_dir / POLICY).exists()):
                     self.log(f"{phase or 'run'}: already finished in {self.run_dir}")
                     return self.run_dir / POLICY
                 self.load_state(st)

@@ -29,8 +29,11 @@ class PointGoal(gym.Env):
 
     metadata = {"render_modes": []}  # noqa: RUF012 - gymnasium's convention
 
-    def __init__(self, horizon: int = 60, shaped: bool = True) -> None:
-        self.horizon, self.shaped = horizon, shaped
+    def __init__(self, horizon: int = 60, shaped: bool = True, task: str | None = None,
+                 shaping: str | None = None, gamma: float = 0.99) -> None:
+        # `task`, `shaping`, `gamma` are what `fspo train` passes to an arena: accepted so
+        # that CLI tests can train this env; shaping "none" turns progress shaping off.
+        self.horizon, self.shaped = horizon, shaped and shaping != "none"
         self.observation_space = gym.spaces.Box(-5.0, 5.0, (5,), np.float32)
         self.action_space = gym.spaces.Box(-1.0, 1.0, (2,), np.float32)
         self.goal = np.array([0.8, 0.0])
@@ -148,7 +151,7 @@ def test_async_vector_env_carries_final_obs():
     try:
         envs.reset()
         for _ in range(60):
-            _, _, term, trunc, info = envs.step(np.zeros((2, 2), np.float32))
+            _, _, _, trunc, info = envs.step(np.zeros((2, 2), np.float32))
         assert np.all(trunc) and "final_obs" in info
         assert np.asarray(info["final_obs"][0])[4] == pytest.approx(0.0)
     finally:
