@@ -406,6 +406,7 @@ def _trim_keep(nba: NBA, n: int) -> tuple[NBA, list[int]]:
         return has_cycle and any(v in nba.accepting for v in comp)
 
     live = live_states(n, graph, good)
+    empty = not live[nba.initial]  # empty language: keep the initial state, alone
     live[nba.initial] = True
     keep = [s for s in range(n) if live[s]]
     renum = {old: new for new, old in enumerate(keep)}
@@ -417,7 +418,7 @@ def _trim_keep(nba: NBA, n: int) -> tuple[NBA, list[int]]:
         names=(),
         initial=renum[nba.initial],
         succ=succ,
-        accepting=frozenset(renum[s] for s in nba.accepting if live[s]),
+        accepting=frozenset() if empty else frozenset(renum[s] for s in nba.accepting if live[s]),
     )
     return trimmed, keep
 

@@ -52,7 +52,8 @@ def to_ldba(formula: Formula | str) -> LDBA:
         dfa = to_dfa(f)
     except NotObligationError:
         return ldba_of_nba(nba, to_text(f))
-    if nba.is_deterministic and len(nba.names) <= len(dfa.states):
+    live = sum(1 for st in dfa.status if st is not Status.VIOLATED)
+    if nba.is_deterministic and len(nba.names) < live:
         return ldba_of_nba(nba, to_text(f))
     return ldba_of_dfa(dfa)
 
@@ -83,7 +84,7 @@ def ldba_of_dfa(dfa: DFA) -> LDBA:
 
 
 def ldba_of_nba(nba: NBA, text: str = "") -> LDBA:
-    """Step 3 of the module docstring."""
+    """The NBA itself when it is deterministic, else its breakpoint semi-determinisation."""
     if nba.is_deterministic:
         n = len(nba.names)
         return LDBA(
@@ -96,6 +97,11 @@ def ldba_of_nba(nba: NBA, text: str = "") -> LDBA:
             accepting_component=frozenset(range(n)),
             formula=text,
         )
+    return semi_determinize(nba, text)
+
+
+def semi_determinize(nba: NBA, text: str = "") -> LDBA:
+    """Step 3 of the module docstring (Courcoubetis & Yannakakis breakpoint construction)."""
     letters = range(1 << len(nba.atoms))
     succ_mask = [[_mask(ts) for ts in row] for row in nba.succ]
     final = _mask(nba.accepting)

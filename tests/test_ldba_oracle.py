@@ -1,0 +1,81 @@
+"""The LDBA accepts exactly the models: lasso acceptance vs the independent oracle.
+
+Every formula of tests/data/dac_patterns.ltl (Dwyer et al.'s specification patterns, as in
+Spot's `genltl --dac-patterns`) and tests/data/p_patterns.ltl is checked on hundreds of
+seeded random lassos, for the automaton `to_ldba` returns and for the breakpoint
+construction forced on its NBA.
+"""
+
+from __future__ import annotations
+
+import random
+import zlib
+from pathlib import Path
+
+import pytest
+from oracle import ldba_accepts, random_lasso, read_formulas, satisfies
+
+from ltl2rm import parse, to_ldba
+from ltl2rm.nba import nba_of
+from ltl2rm.translate import semi_determinize
+
+DATA = Path(__file__).parent / "data"
+PATTERNS = read_formulas(DATA / "dac_patterns.ltl") + read_formulas(DATA / "p_patterns.ltl")
+
+
+def test_the_pattern_files_are_complete():
+    assert len(read_formulas(DATA / "dac_patterns.ltl")) == 55
+    assert len(read_formulas(DATA / "p_patterns.ltl")) == 20
+
+
+def _agree(text: str, lassos: int, seed: int) -> None:
+    f = parse(text)
+    atoms = sorted(f.atoms())
+    rng = random.Random(seed)
+    auto = to_ldba(f)
+    semi = semi_determinize(nba_of(f))
+    accepted = 0
+    for _ in range(lassos):
+        prefix, loop = random_lasso(rng, atoms)
+        expected = satisfies(f, prefix, loop)
+        accepted += expected
+        assert ldba_accepts(auto, prefix, loop) is expected, (text, prefix, loop)
+        assert ldba_accepts(semi, prefix, loop) is expected, (text, prefix, loop, "breakpoint")
+
+
+@pytest.mark.parametrize("text", PATTERNS[::5])
+def test_pattern_sample(text):
+    _agree(text, lassos=60, seed=7)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("text", PATTERNS)
+def test_every_pattern_on_hundreds_of_lassos(text):
+    _agree(text, lassos=200, seed=zlib.crc32(text.encode()))
+
+
+def test_random_formulas_thousands_of_words():
+    """Seeded random formulas over three atoms, 20 lassos each (about 4000 pairs)."""
+    from ltl2rm import ast
+
+    rng = random.Random(2024)
+    atoms = [ast.Atom("a"), ast.Atom("b"), ast.Atom("c")]
+    unary = (ast.Not, ast.Next, ast.Finally, ast.Globally)
+    binary = (
+        ast.And, ast.Or, ast.Implies, ast.Equiv, ast.Xor,
+        ast.Until, ast.WeakUntil, ast.Release, ast.StrongRelease,
+    )
+
+    def gen(depth: int) -> ast.Formula:
+        if depth == 0 or rng.random() < 0.25:
+            return rng.choice(atoms)
+        if rng.random() < 0.4:
+            return rng.choice(unary)(gen(depth - 1))
+        return rng.choice(binary)(gen(depth - 1), gen(depth - 1))
+
+    for _ in range(200):
+        f = gen(4)
+        ldba = to_ldba(f)
+        for _ in range(20):
+            prefix, loop = random_lasso(rng, ["a", "b", "c"])
+            assert ldba_accepts(ldba, prefix, loop) is satisfies(f, prefix, loop), (f, prefix, loop)

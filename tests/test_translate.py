@@ -1,0 +1,136 @@
+"""LTL -> LDBA (ltl2rm.translate): shape, determinism, names and acceptance on known words."""
+
+from __future__ import annotations
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from oracle import ldba_accepts, satisfies
+from strategies import formulas, lassos
+
+from ltl2rm import LDBA, parse, to_ldba
+from ltl2rm.automata import all_letters_guard
+from ltl2rm.nba import nba_of
+from ltl2rm.translate import semi_determinize
+
+A = frozenset({"a"})
+B = frozenset({"b"})
+NONE: frozenset[str] = frozenset()
+
+
+def check_shape(ldba: LDBA) -> None:
+    """Definition 3.1, checked again here, independently of LDBA.__post_init__."""
+    comp = ldba.accepting_component
+    for q in comp:
+        union = 0
+        for e in ldba.edges:
+            if e.source == q:
+                assert e.target in comp
+                assert not union & e.guard, "accepting component must be deterministic"
+                union |= e.guard
+    for s, d in ldba.epsilon:
+        assert s not in comp and d in comp
+    assert ldba.accepting <= comp
+    assert len(set(ldba.states)) == len(ldba.states), "state names must be distinct"
+
+
+def test_accepts_a_string_and_validates():
+    ldba = to_ldba("G F a")
+    check_shape(ldba)
+    assert ldba.atoms == ("a",)
+    assert ldba.formula == "G F a"
+
+
+def test_g_f_a_is_deterministic_and_accepts_exactly_infinitely_many_a():
+    ldba = to_ldba("G F a")
+    assert ldba.is_deterministic
+    assert ldba_accepts(ldba, (), (A, NONE))
+    assert not ldba_accepts(ldba, (A, A, A), (NONE,))
+
+
+def test_f_g_a_needs_the_breakpoint_construction():
+    # F G a has no deterministic Buchi automaton, so an epsilon-move must exist.
+    ldba = to_ldba("F G a")
+    check_shape(ldba)
+    assert ldba.epsilon
+    assert any(" | " in ldba.states[q] for q in ldba.accepting_component)
+    assert ldba_accepts(ldba, (NONE, NONE), (A,))
+    assert not ldba_accepts(ldba, (A,), (A, NONE))
+
+
+def test_obligation_formula_gets_the_minimal_weak_automaton():
+    # (!y U b) & F b: wait in q0, b finishes, y first violates (the sink is dropped).
+    ldba = to_ldba("((!y) U b) & F b")
+    assert ldba.is_deterministic and not ldba.epsilon
+    assert ldba.states == ("!y U b", "true")
+    assert ldba.accepting == frozenset({1})
+    y_b = [e for e in ldba.edges if e.source == 0 and e.target == 0]
+    # self-loop of q0 exactly on the letters without b and without y: {} (letter 0)
+    assert [e.guard for e in y_b] == [0b0001]
+
+
+def test_unsatisfiable_formula_gives_an_automaton_without_accepting_states():
+    ldba = to_ldba("G a & F !a")
+    check_shape(ldba)
+    assert not ldba.accepting
+    assert not ldba_accepts(ldba, (), (A,))
+
+
+def test_valid_formula_accepts_every_word():
+    ldba = to_ldba("G F a | F G !a")
+    assert ldba_accepts(ldba, (), (A, NONE))
+    assert ldba_accepts(ldba, (A,), (NONE,))
+
+
+def test_true_and_false():
+    t, f = to_ldba("true"), to_ldba("false")
+    assert t.accepting and t.atoms == ()
+    assert all(e.guard == all_letters_guard(()) for e in t.edges)
+    assert not f.accepting
+
+
+def test_semi_determinize_names_and_shape():
+    ldba = semi_determinize(nba_of(parse("G F a & F G b")))
+    check_shape(ldba)
+    assert ldba.epsilon
+    init = [ldba.states[q] for q in range(len(ldba.states)) if q not in ldba.accepting_component]
+    assert all(n.startswith("{") and n.endswith("}") for n in init)
+    for q in ldba.accepting_component:
+        assert ldba.states[q].startswith("({") and " | " in ldba.states[q]
+
+
+@pytest.mark.parametrize(
+    ("text", "prefix", "loop", "expected"),
+    [
+        ("a U b", (A, A), (B,), True),
+        ("a U b", (A, NONE), (B,), False),
+        ("a W b", (), (A,), True),
+        ("a M b", (B,), (frozenset({"a", "b"}),), True),
+        ("a M b", (), (B,), False),
+        ("a R b", (), (B,), True),
+        ("X X a", (NONE, NONE), (A,), True),
+        ("X X a", (NONE,), (A, NONE), False),
+        ("(a <-> X b) xor a", (A, B), (NONE,), False),
+    ],
+)
+def test_known_words(text, prefix, loop, expected):
+    f = parse(text)
+    assert satisfies(f, prefix, loop) is expected  # the oracle agrees with the hand answer
+    assert ldba_accepts(to_ldba(f), prefix, loop) is expected
+    assert ldba_accepts(semi_determinize(nba_of(f)), prefix, loop) is expected
+
+
+@settings(max_examples=150, deadline=None)
+@given(
+    formulas(("a", "b", "door open"), max_leaves=8),
+    st.lists(lassos(("a", "b", "door open")), min_size=1, max_size=6),
+)
+def test_random_formulas_against_the_oracle(f, words):
+    ldba = to_ldba(f)
+    check_shape(ldba)
+    semi = semi_determinize(nba_of(f))
+    check_shape(semi)
+    for prefix, loop in words:
+        expected = satisfies(f, prefix, loop)
+        assert ldba_accepts(ldba, prefix, loop) is expected
+        assert ldba_accepts(semi, prefix, loop) is expected
