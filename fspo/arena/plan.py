@@ -113,3 +113,43 @@ class PurePursuit:
         w = max(-1.0, min(1.0, self.gain * err / rb.max_angular_speed * 2))
         v = max(0.0, math.cos(err)) ** 4 * 0.8  # slow down while turning
         return np.array([v, w], dtype=np.float32)
+
+
+class RewardMachinePlanner:
+    """Drives a wrapped arena (`fspo/Arena-v0`) through its reward machine: in each RM state it
+    heads for the nearest label set on a progress edge, keeping out of every region whose
+    letter alone would lead to the violation sink."""
+
+    def __init__(self, env) -> None:  # a gym.Env whose wrapper chain holds the RM
+        from fspo.arena.wrappers import progress_targets
+        from ltl2rm.automata import Status, letter_of
+
+        self.spec = env.unwrapped.task
+        self.rm = env.get_wrapper_attr("rm")
+        letters = env.get_wrapper_attr("letters")
+        self.targets = progress_targets(self.rm, letters)
+        names = [r.name for r in self.spec.regions if r.name in self.rm.atoms]
+        self.avoid = [
+            [n for n in names
+             if self.rm.status[self.rm.delta[q][letter_of(self.rm.atoms, {n})]]
+             is Status.VIOLATED]
+            for q in range(self.rm.num_states)
+        ]
+        self.ctl = PurePursuit(self.spec)
+        self.q: int | None = None
+
+    def action(self, info: dict) -> np.ndarray:
+        q = info["rm_state"]
+        if q != self.q:
+            self.q = q
+            best = None
+            for labels in self.targets[q]:
+                try:
+                    path = plan_path(self.spec, info["position"][:2], sorted(labels),
+                                     self.avoid[q])
+                except ValueError:
+                    continue
+                if best is None or len(path) < len(best):
+                    best = path
+            self.ctl.set_path(best or [])
+        return self.ctl.action(info["position"])
