@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import itertools
+
 import pytest
 import torch
 
@@ -26,7 +28,7 @@ def test_rises_while_violated_falls_when_satisfied_never_negative(mode):
     seen = [m.value]
     for _ in range(20):
         seen.append(m.update(j=5.0, limit=1.0))
-    assert all(b > a for a, b in zip(seen, seen[1:], strict=False))
+    assert all(b > a for a, b in itertools.pairwise(seen))
     top = m.value
     for _ in range(200):
         seen.append(m.update(j=0.0, limit=1.0))

@@ -1,0 +1,120 @@
+"""Save, load, resume: a resumed run continues exactly as an uninterrupted one; unusable files
+give one clear CheckpointError naming the file."""
+
+from __future__ import annotations
+
+import pickle
+
+import pytest
+import torch
+from test_trainer import toy_config
+
+from fspo.networks import Policy
+from fspo.runs import CHECKPOINT, POLICY, CheckpointError, load_checkpoint, save_checkpoint
+from fspo.trainer import TrainError, Trainer, train
+
+
+def quiet(_: str) -> None:
+    pass
+
+
+def params(path) -> torch.Tensor:
+    st = load_checkpoint(path)
+    return torch.cat([v.reshape(-1).float() for v in st["policy"].values()])
+
+
+@pytest.mark.parametrize("algo", ["fspo_n", "ppo_lag"])
+def test_resumed_run_equals_uninterrupted(tmp_path, algo):
+    # 128 env steps per update, a 60-step horizon: every checkpoint is mid-episode, so the
+    # env state must be rebuilt (reseed + replay) for the next update to be the same.
+    cfg = toy_config(algo=algo, total_steps=3 * 128, checkpoint_every=1)
+    full = train(cfg, tmp_path / "full", vector="sync", log=quiet)
+    part = train(cfg.replace(total_steps=2 * 128), tmp_path / "part", vector="sync", log=quiet)
+    assert not torch.equal(params(full), params(part))
+    resumed = train(cfg, tmp_path / "part", resume=True, vector="sync", log=quiet)
+    assert torch.equal(params(full), params(resumed))
+    a, b = load_checkpoint(full), load_checkpoint(resumed)
+    assert a["nu"]["value"] == b["nu"]["value"] and a["lam"] == b["lam"]
+    assert torch.equal(a["policy"]["norm.mean"], b["policy"]["norm.mean"])
+    for name in ("episodes.csv", "updates.csv"):
+        rows_a = (tmp_path / "full" / name).read_text().splitlines()
+        rows_b = (tmp_path / "part" / name).read_text().splitlines()
+        assert len(rows_a) == len(rows_b)
+        if name == "episodes.csv":  # wall-clock columns only in updates.csv
+            assert rows_a == rows_b
+
+
+def test_resume_after_crash_drops_rows_past_the_checkpoint(tmp_path):
+    cfg = toy_config(algo="ppo", total_steps=3 * 128, checkpoint_every=2)
+    train(cfg, tmp_path / "full", vector="sync", log=quiet)
+    # a run that died after update 3 with its last checkpoint at update 2
+    tr = Trainer(cfg, tmp_path / "crash", vector="sync", log=quiet)
+    calls = {"n": 0}
+    real_update = tr.update
+
+    def dying_update(rows):
+        calls["n"] += 1
+        if calls["n"] == 3:
+            raise KeyboardInterrupt
+        return real_update(rows)
+
+    tr.update = dying_update
+    with pytest.raises(KeyboardInterrupt):
+        tr.run()
+    assert (tmp_path / "crash" / CHECKPOINT).exists()  # earlier results survive the failure
+    resumed = train(cfg, tmp_path / "crash", resume=True, vector="sync", log=quiet)
+    assert torch.equal(params(tmp_path / "full" / POLICY), params(resumed))
+    assert ((tmp_path / "full" / "episodes.csv").read_text()
+            == (tmp_path / "crash" / "episodes.csv").read_text())
+
+
+def test_resume_with_other_config_is_refused(tmp_path):
+    cfg = toy_config(algo="ppo")
+    train(cfg, tmp_path, vector="sync", log=quiet)
+    with pytest.raises(TrainError, match="lr"):
+        train(cfg.replace(lr=1e-2), tmp_path, resume=True, vector="sync", log=quiet)
+    with pytest.raises(TrainError, match="--resume"):
+        train(cfg, tmp_path, vector="sync", log=quiet)
+
+
+def test_checkpoint_round_trip_weights_only(tmp_path):
+    st = {"config": {"a": 1}, "policy": {"w": torch.ones(2)}, "obs_dim": 1, "act_dim": 1,
+          "rng": torch.get_rng_state(), "big": 2**100}
+    save_checkpoint(tmp_path / "c.pt", st)
+    back = load_checkpoint(tmp_path / "c.pt")
+    assert back["big"] == 2**100 and torch.equal(back["rng"], st["rng"])
+    assert not list(tmp_path.glob(".*tmp*"))  # the temporary file was renamed away
+
+
+def test_truncated_checkpoint(tmp_path):
+    cfg = toy_config(algo="ppo")
+    out = train(cfg, tmp_path / "run", vector="sync", log=quiet)
+    data = out.read_bytes()
+    bad = tmp_path / "trunc.pt"
+    bad.write_bytes(data[: len(data) // 2])
+    with pytest.raises(CheckpointError, match=r"trunc\.pt.*truncated"):
+        load_checkpoint(bad)
+
+
+def test_foreign_files(tmp_path):
+    torch.save({"state_dict": torch.ones(1)}, tmp_path / "other.pt")
+    with pytest.raises(CheckpointError, match=r"other\.pt.*not an fspo checkpoint"):
+        load_checkpoint(tmp_path / "other.pt")
+    (tmp_path / "junk.pt").write_bytes(b"\x00not a checkpoint" * 10)
+    with pytest.raises(CheckpointError, match=r"junk\.pt"):
+        load_checkpoint(tmp_path / "junk.pt")
+    with open(tmp_path / "evil.pt", "wb") as fh:  # arbitrary pickled code is never run
+        pickle.dump(Policy(1, 1), fh)
+    with pytest.raises(CheckpointError, match=r"evil\.pt"):
+        load_checkpoint(tmp_path / "evil.pt")
+    with pytest.raises(CheckpointError, match="no such checkpoint"):
+        load_checkpoint(tmp_path / "missing.pt")
+    with pytest.raises(CheckpointError, match="no policy.pt"):
+        load_checkpoint(tmp_path)
+
+
+def test_mismatched_baseline_names_both_shapes(tmp_path):
+    bad = Policy(7, 3)
+    with pytest.raises(TrainError, match=r"\(7,\).*\(3,\).*\(5,\).*\(2,\)"):
+        Trainer(toy_config(algo="fspo_m"), tmp_path, baseline=bad, init_policy=bad,
+                vector="sync", log=quiet)
