@@ -1,0 +1,93 @@
+"""Benchmark the ltl2rm constructions: sizes and times of the LDBA and the minimal DFA.
+
+Every formula of tests/data/*.ltl plus the paper's formulas (Case 1 and Case 2 as printed in
+Sec. IV, Example 1's delivery formula as printed, and the delivery task as meant by Fig. 2).
+Each formula is compiled once, in one process, in a fresh memo (the constructions cache
+their TGBAs and DFAs). Run by hand:
+
+    .venv/bin/python bench/compile.py            # table and totals
+    .venv/bin/python bench/compile.py --quiet    # totals only
+
+Targets (issue 2): the 55 DAC patterns (LDBA, and DFA where one exists) under 2 s in total.
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+from pathlib import Path
+
+from ltl2rm import NotObligationError, parse, to_dfa, to_ldba
+from ltl2rm.dfa import _dfa_or_error
+from ltl2rm.nba import tgba_of
+
+DATA = Path(__file__).resolve().parent.parent / "tests" / "data"
+PAPER = {
+    "case1": "((!y) U b) & F b",
+    "case2": "((!g) U y) & ((!y) U b) & F b",
+    "example1": "((!start) U books) & ((!books) U start) & ((!start) U (water & food)) "
+    "& F (water & food)",
+    "delivery": "F(water & food & F(start & F(books & F start)))",
+}
+
+
+def measure(text: str) -> dict[str, object]:
+    t0 = time.perf_counter()
+    f = parse(text)
+    ldba = to_ldba(f)
+    t1 = time.perf_counter()
+    try:
+        dfa = to_dfa(f)
+        d_states, d_edges = len(dfa.states), len(dfa.edges())
+    except NotObligationError:
+        d_states = d_edges = None
+    t2 = time.perf_counter()
+    return {
+        "ldba": (len(ldba.states), len(ldba.edges), len(ldba.epsilon)),
+        "dfa": (d_states, d_edges),
+        "t_ldba": t1 - t0,
+        "t_dfa": t2 - t1,
+    }
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--quiet", action="store_true", help="print the totals only")
+    args = ap.parse_args()
+    groups: dict[str, list[tuple[str, str]]] = {}
+    for path in sorted(DATA.glob("*.ltl")):
+        lines = [ln.strip() for ln in path.read_text().splitlines() if ln.strip()]
+        groups[path.stem] = [(f"{path.stem}:{i + 1}", ln) for i, ln in enumerate(lines)]
+    groups["paper"] = list(PAPER.items())
+    # a fresh cache: do not let one formula's memo speed up another's measurement
+    tgba_of.cache_clear()
+    _dfa_or_error.cache_clear()
+    if not args.quiet:
+        print(f"{'name':16} {'LDBA st/ed/eps':>16} {'DFA st/ed':>10} {'ms':>8}  formula")
+    grand = 0.0
+    for group, items in groups.items():
+        total, n_dfa, ldba_states, dfa_states = 0.0, 0, 0, 0
+        for name, text in items:
+            m = measure(text)
+            t = m["t_ldba"] + m["t_dfa"]  # type: ignore[operator]
+            total += t
+            ls, le, lp = m["ldba"]  # type: ignore[misc]
+            ds, de = m["dfa"]  # type: ignore[misc]
+            ldba_states += ls
+            if ds is not None:
+                n_dfa += 1
+                dfa_states += ds
+            if not args.quiet:
+                dfa_txt = "-" if ds is None else f"{ds}/{de}"
+                print(f"{name:16} {f'{ls}/{le}/{lp}':>16} {dfa_txt:>10} {1000 * t:8.1f}  {text}")
+        grand += total
+        print(
+            f"== {group}: {len(items)} formulas, {n_dfa} with a DFA; LDBA states {ldba_states}, "
+            f"DFA states {dfa_states}; {total:.3f} s"
+        )
+    print(f"== all: {grand:.3f} s")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
