@@ -109,7 +109,7 @@ def test_foreign_files(tmp_path):
         load_checkpoint(tmp_path / "evil.pt")
     with pytest.raises(CheckpointError, match="no such checkpoint"):
         load_checkpoint(tmp_path / "missing.pt")
-    with pytest.raises(CheckpointError, match="no policy.pt"):
+    with pytest.raises(CheckpointError, match=r"no policy\.pt"):
         load_checkpoint(tmp_path)
 
 
