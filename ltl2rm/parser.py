@@ -290,7 +290,8 @@ def _classify(text: str, exc: UnexpectedInput) -> LTLSyntaxError:
         if wants_operand:
             return LTLSyntaxError(
                 text, line, col, "missing operand",
-                f"the formula ends after `{_last_token_text(text)}`: add what it applies to",
+                _operator_letter_hint(text)
+                or f"the formula ends after `{_last_token_text(text)}`: add what it applies to",
             )
         if opened is not None:
             pl, pc = _line_col(text, opened)
@@ -309,6 +310,8 @@ def _classify(text: str, exc: UnexpectedInput) -> LTLSyntaxError:
             text, line, col, "unbalanced parenthesis",
             "this `)` closes no `(`: remove it or add the matching `(`",
         )
+    if wants_operand and (hint := _operator_letter_hint(text[: tok.start_pos])):
+        return LTLSyntaxError(text, line, col, "missing operand", hint)
     if wants_operand:
         if kind == "RPAR":
             return LTLSyntaxError(
@@ -329,6 +332,19 @@ def _classify(text: str, exc: UnexpectedInput) -> LTLSyntaxError:
             f"two operands in a row: join them with an operator, e.g. `& {value}` or `U {value}`",
         )
     return LTLSyntaxError(text, line, col, f"unexpected `{value}`", "check the operators here")
+
+
+def _operator_letter_hint(before: str) -> str | None:
+    """A hint when the operand is missing right after an operator letter (`G & a`, `a U`):
+    the writer probably meant an atom with an uppercase name."""
+    word = _last_token_text(before)
+    if word in _OPERATOR_LETTERS or (_COMPACT.fullmatch(word) and not word[-1].islower()):
+        example = f"{word} a" if word[-1] in "FGX" else f"a {word} b"
+        return (
+            f"`{word}` reads as an operator and needs its operand (e.g. `{example}`); "
+            f'an atom named so must be lowercase or double-quoted: "{word}"'
+        )
+    return None
 
 
 def _last_token_text(text: str) -> str:
