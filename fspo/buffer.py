@@ -82,9 +82,13 @@ class Rollout:
         nxt = torch.cat([self.values[1:], last_values.unsqueeze(0)], dim=0)
         return torch.where(self.dones.unsqueeze(-1), self.final_values, nxt)
 
-    def batch(self, last_values: torch.Tensor, gamma: float, lam: float) -> Batch:
+    def batch(self, last_values: torch.Tensor, gamma: float, lam: float,
+              scales: tuple[float, float, float] = (1.0, 1.0, 1.0)) -> Batch:
+        """GAE of the three signals, each divided by its scale (the critics work in scaled
+        units; multiply an advantage by its scale to get it back in raw units)."""
         nxt = self.next_values(last_values)
-        signals = (self.rewards, self.costs, self.div)
+        signals = tuple(x / s for x, s in zip((self.rewards, self.costs, self.div), scales,
+                                              strict=True))
         out = [
             gae(sig, self.values[..., i], nxt[..., i], self.terminated, self.dones, gamma, lam)
             for i, sig in enumerate(signals)
@@ -107,3 +111,41 @@ class Rollout:
             ret_c=flat(out[1][1]),
             ret_d=flat(out[2][1]),
         )
+
+
+class ReturnScale:
+    """Running standard deviation of a signal's discounted return, per signal (reward, cost,
+    divergence), as in the PPO implementation details (VecNormalize's reward scaling): the
+    critics fit returns of unit scale whatever the task's reward and cost magnitudes."""
+
+    def __init__(self, num_envs: int, gamma: float) -> None:
+        self.gamma = gamma
+        self.ret = torch.zeros(num_envs, dtype=torch.float64)
+        self.mean = torch.tensor(0.0, dtype=torch.float64)
+        self.var = torch.tensor(1.0, dtype=torch.float64)
+        self.count = torch.tensor(1e-4, dtype=torch.float64)
+
+    def update(self, signal: torch.Tensor, dones: torch.Tensor) -> None:
+        """Feed a (T, N) signal; returns restart after each episode end."""
+        rets = torch.empty_like(signal, dtype=torch.float64)
+        for t in range(signal.shape[0]):
+            self.ret = self.ret * self.gamma + signal[t].double()
+            rets[t] = self.ret
+            self.ret = torch.where(dones[t], torch.zeros_like(self.ret), self.ret)
+        x = rets.reshape(-1)
+        b_mean, b_var, b = x.mean(), x.var(unbiased=False), x.numel()
+        delta, tot = b_mean - self.mean, self.count + b
+        m2 = self.var * self.count + b_var * b + delta.pow(2) * self.count * b / tot
+        self.mean, self.var, self.count = self.mean + delta * b / tot, m2 / tot, tot
+
+    @property
+    def scale(self) -> float:
+        return float(torch.sqrt(self.var + 1e-8))
+
+    def state_dict(self) -> dict[str, torch.Tensor]:
+        return {"ret": self.ret.clone(), "mean": self.mean.clone(), "var": self.var.clone(),
+                "count": self.count.clone()}
+
+    def load_state_dict(self, st: dict[str, torch.Tensor]) -> None:
+        self.ret, self.mean = st["ret"].clone(), st["mean"].clone()
+        self.var, self.count = st["var"].clone(), st["count"].clone()

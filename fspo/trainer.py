@@ -33,7 +33,7 @@ import numpy as np
 import torch
 
 from fspo import losses
-from fspo.buffer import Batch, Rollout
+from fspo.buffer import Batch, ReturnScale, Rollout
 from fspo.config import TrainConfig
 from fspo.multipliers import Multiplier, MultiplierSpec
 from fspo.networks import Critics, Policy, gaussian_entropy, gaussian_kl, gaussian_log_prob
@@ -237,6 +237,7 @@ class Trainer:
         self.rollout = Rollout(cfg.num_steps, cfg.num_envs, self.obs_dim, self.act_dim)
         self.obs: np.ndarray | None = None
         self.last_values = torch.zeros(cfg.num_envs, 3)  # V(s_T) after the rollout
+        self.scalers = [ReturnScale(cfg.num_envs, cfg.gamma) for _ in range(3)]  # R, C, D
 
     # -- checkpoints ---------------------------------------------------------------------------
 
@@ -258,6 +259,7 @@ class Trainer:
             "nu": self.nu.state_dict(),
             "mu": self.mu.state_dict(),
             "lam": self.lam,
+            "scalers": [sc.state_dict() for sc in self.scalers],
             "baseline": None if self.baseline is None else self.baseline.state_dict(),
             "baseline_source": self.baseline_source,
             "rng_torch": torch.get_rng_state(),
@@ -280,6 +282,8 @@ class Trainer:
         self.nu.load_state_dict(st["nu"])
         self.mu.load_state_dict(st["mu"])
         self.lam = float(st["lam"])
+        for sc, sst in zip(self.scalers, st["scalers"], strict=True):
+            sc.load_state_dict(sst)
         if st.get("baseline") is not None and self.baseline is not None:
             self.baseline.load_state_dict(st["baseline"])
         torch.set_rng_state(st["rng_torch"])
@@ -424,8 +428,9 @@ class Trainer:
         """Line 5: eq. 7 (PPO-clip) or eq. 6 (KL-penalised surrogate); also fits the critics."""
         cfg = self.cfg
         adv_all = b.adv_r
-        if cfg.algo == "ppo_lag":
-            adv_all = losses.lagrangian_advantage(b.adv_r, b.adv_c, self.lam)
+        if cfg.algo == "ppo_lag":  # mixed in raw units, so that lambda prices cost in reward
+            sr, s_c = self.scalers[0].scale, self.scalers[1].scale
+            adv_all = losses.lagrangian_advantage(b.adv_r * sr, b.adv_c * s_c, self.lam)
         n, mb = b.obs.shape[0], b.obs.shape[0] // cfg.num_minibatches
         stats = {"loss_pi": 0.0, "loss_v": 0.0, "approx_kl": 0.0, "entropy": 0.0}
         steps = 0
@@ -504,13 +509,18 @@ class Trainer:
 
     def update(self, rows: list[dict[str, Any]]) -> dict[str, float]:
         cfg, ro = self.cfg, self.rollout
-        b = ro.batch(self.last_values, cfg.gamma, cfg.gae_lambda)
+        for sc, sig in zip(self.scalers, (ro.rewards, ro.costs, ro.div), strict=True):
+            sc.update(sig, ro.dones)
+        sr, s_c, s_d = (sc.scale for sc in self.scalers)
+        b = ro.batch(self.last_values, cfg.gamma, cfg.gae_lambda, (sr, s_c, s_d))
         if rows:
             self.j_c = float(np.mean([r["discounted_cost"] for r in rows]))
             self.j_d = float(np.mean([r["discounted_div"] for r in rows]))
         else:
-            self.j_c = self.j_c if self.j_c is not None else float(ro.values[..., 1].mean())
-            self.j_d = self.j_d if self.j_d is not None else float(ro.values[..., 2].mean())
+            if self.j_c is None:
+                self.j_c = float(ro.values[..., 1].mean()) * s_c
+            if self.j_d is None:
+                self.j_d = float(ro.values[..., 2].mean()) * s_d
         m: dict[str, float] = {"J_C": self.j_c, "J_D": self.j_d, "div_mean": float(ro.div.mean())}
         if cfg.algo == "ppo_lag":  # RCPO: lambda by projected ascent, before the policy step
             self.lam = max(0.0, self.lam + cfg.lambda_lr * (self.j_c - cfg.h_c))
@@ -518,11 +528,11 @@ class Trainer:
         m["proj_d_kl"] = m["proj_c_kl"] = m["D_hat"] = m["C_hat"] = math.nan
         if cfg.uses_baseline:  # step 2 -> theta_{k+2/3}, then nu (lines 6-7)
             m["proj_d_kl"], m["D_hat"] = self.projection(
-                b, self.proj_d_opt, b.adv_d, self.j_d, cfg.beta, cfg.h_d, self.nu.value)
+                b, self.proj_d_opt, b.adv_d * s_d, self.j_d, cfg.beta, cfg.h_d, self.nu.value)
             self.nu.update(self.j_d, cfg.h_d)
         if cfg.algo in ("fspo_m", "fspo_n", "spo_m", "spo_n"):  # step 3 -> theta_{k+1}, then mu
             m["proj_c_kl"], m["C_hat"] = self.projection(
-                b, self.proj_c_opt, b.adv_c, self.j_c, cfg.eta, cfg.h_c, self.mu.value)
+                b, self.proj_c_opt, b.adv_c * s_c, self.j_c, cfg.eta, cfg.h_c, self.mu.value)
             self.mu.update(self.j_c, cfg.h_c)
         m["nu"], m["mu"], m["lambda"] = self.nu.value, self.mu.value, self.lam
         self.update_idx += 1
