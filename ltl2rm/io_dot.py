@@ -20,6 +20,7 @@ from __future__ import annotations
 import shutil
 import subprocess
 from pathlib import Path
+from typing import Any, cast
 
 import pydot
 
@@ -55,7 +56,7 @@ def _graph(name: str, formula: str) -> pydot.Dot:
 
 
 def _state(q: int, name: str, *, accepting: bool, status: Status | None) -> pydot.Node:
-    attrs = {"label": _q(name), "shape": "doublecircle" if accepting else "circle"}
+    attrs: dict[str, Any] = {"label": _q(name), "shape": "doublecircle" if accepting else "circle"}
     if status is Status.VIOLATED:
         attrs.update(color=_RED, fontcolor=_RED, style="filled", fillcolor=_RED_FILL)
     elif status is Status.DONE:
@@ -77,7 +78,7 @@ def ldba_to_dot(ldba: LDBA) -> pydot.Dot:
         node = _state(q, name, accepting=q in ldba.accepting, status=None)
         (component if q in ldba.accepting_component else g).add_node(node)
     if ldba.accepting_component:
-        g.add_subgraph(component)
+        g.add_subgraph(cast(pydot.Subgraph, component))  # a Cluster is a Subgraph in DOT
     g.add_edge(pydot.Edge("start", f"q{ldba.initial}"))
     for e in ldba.edges:
         label = _q(guard_to_formula(e.guard, ldba.atoms))
@@ -119,7 +120,7 @@ def rm_to_dot(rm: RewardMachine) -> pydot.Dot:
     g.add_edge(pydot.Edge("start", f"q{rm.initial}"))
     for (s, t), parts in rm_edge_labels(rm).items():
         label = "\n".join(f"{guard} / {format_reward(r)}" for guard, r in parts)
-        attrs = {"label": _q(label)}
+        attrs: dict[str, Any] = {"label": _q(label)}
         if rm.status[t] is Status.VIOLATED and rm.status[s] is not Status.VIOLATED:
             attrs.update(color=_RED, fontcolor=_RED)
         g.add_edge(pydot.Edge(f"q{s}", f"q{t}", **attrs))

@@ -70,19 +70,26 @@ class _WordError(Exception):
         self.token, self.problem, self.hint = token, problem, hint
 
     def at(self, text: str) -> LTLSyntaxError:
-        return LTLSyntaxError(text, self.token.line, self.token.column, self.problem, self.hint)
+        _, line, column = _where(self.token)
+        return LTLSyntaxError(text, line, column, self.problem, self.hint)
+
+
+def _where(tok: Token) -> tuple[int, int, int]:
+    """(start_pos, line, column) of a token; the basic lexer always sets them."""
+    return tok.start_pos or 0, tok.line or 1, tok.column or 1
 
 
 def _piece(kind: str, value: str, word: Token, offset: int) -> Token:
+    start, line, column = _where(word)
     return Token(
         kind,
         value,
-        start_pos=word.start_pos + offset,
-        line=word.line,
-        column=word.column + offset,
-        end_line=word.line,
-        end_column=word.column + offset + len(value),
-        end_pos=word.start_pos + offset + len(value),
+        start_pos=start + offset,
+        line=line,
+        column=column + offset,
+        end_line=line,
+        end_column=column + offset + len(value),
+        end_pos=start + offset + len(value),
     )
 
 
@@ -264,7 +271,7 @@ def _classify(text: str, exc: UnexpectedInput) -> LTLSyntaxError:
     """Token-based classification of Lark's error into one of a few faults with a hint."""
     if isinstance(exc, UnexpectedCharacters):
         line, col = exc.line, exc.column
-        char = text[exc.pos_in_stream]
+        char = text[exc.pos_in_stream or 0]
         if char == '"':
             return LTLSyntaxError(
                 text, line, col, "unterminated quote",
@@ -303,14 +310,14 @@ def _classify(text: str, exc: UnexpectedInput) -> LTLSyntaxError:
         return LTLSyntaxError(text, line, col, "unexpected end", "complete the formula")
     assert isinstance(exc, UnexpectedToken)
     tok = exc.token
-    line, col = tok.line, tok.column
+    start, line, col = _where(tok)
     kind, value = tok.type, str(tok)
     if kind == "RPAR" and not wants_operand:
         return LTLSyntaxError(
             text, line, col, "unbalanced parenthesis",
             "this `)` closes no `(`: remove it or add the matching `(`",
         )
-    if wants_operand and (hint := _operator_letter_hint(text[: tok.start_pos])):
+    if wants_operand and (hint := _operator_letter_hint(text[:start])):
         return LTLSyntaxError(text, line, col, "missing operand", hint)
     if wants_operand:
         if kind == "RPAR":
