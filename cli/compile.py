@@ -160,7 +160,7 @@ def text_summary(obj, kind: str) -> str:
         det = "deterministic" if obj.is_deterministic else "not deterministic"
         lines += [
             f"automaton   LDBA (limit-deterministic Buchi): {n} states, {len(obj.edges)} edges, "
-            f"{len(obj.epsilon)} epsilon-moves, {det}",
+            f"{len(obj.epsilon)} epsilon-move{'' if len(obj.epsilon) == 1 else 's'}, {det}",
             "acceptance  Buchi: visit an accepting state (*) infinitely often; the accepting "
             "component (A) is deterministic",
             "",

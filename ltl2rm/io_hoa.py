@@ -158,7 +158,7 @@ def ldba_to_hoa(ldba: LDBA) -> str:
     comment = None
     if ldba.epsilon:
         comment = (
-            f"LDBA with {len(ldba.epsilon)} epsilon-moves eliminated: each initial-component "
+            f"LDBA with {len(ldba.epsilon)} epsilon-move(s) eliminated: each initial-component "
             "state also has the edges of its epsilon-successors; accepting component "
             f"{{{', '.join(map(str, sorted(ldba.accepting_component)))}}}"
         )

@@ -126,7 +126,7 @@ def test_fga_document_by_hand() -> None:
     assert "States: 2" in lines and "Start: 0" in lines
     assert 'AP: 1 "a"' in lines
     assert "acc-name: Buchi" in lines and "Acceptance: 1 Inf(0)" in lines
-    assert any(line.startswith('comment: "LDBA with 1 epsilon-moves eliminated') for line in lines)
+    assert any(s.startswith('comment: "LDBA with 1 epsilon-move(s) eliminated') for s in lines)
     body = lines[lines.index("--BODY--") + 1 : lines.index("--END--")]
     # State 0 keeps its self-loop and gains the a-edge of its epsilon-successor.
     assert body == ['State: 0 "F G a"', "[t] 0", "[0] 1", 'State: 1 "G a" {0}', "[0] 1"]
