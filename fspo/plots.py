@@ -77,7 +77,9 @@ def plot_runs(run_dirs: list[Path], out: Path, window: int = 50) -> Path:
             axes[1, 1].plot(ux, up["nu"], color=color, label=label)
     axes[0, 2].text(0.01, 0.02, "solid: safety, dashed: completion", transform=axes[0, 2].transAxes,
                     fontsize=8)
-    axes[0, 0].legend(fontsize=7)
+    for ax in (axes[0, 0], axes[1, 0]):
+        if ax.get_legend_handles_labels()[1]:
+            ax.legend(fontsize=7)
     fig.tight_layout()
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)

@@ -1,0 +1,106 @@
+"""`fspo train / eval / plot` end to end on a real arena (tiny budgets), and their user errors:
+exit status 2 with one line naming the place and the fix, never a traceback."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from cli.main import main
+
+ROOT = Path(__file__).resolve().parents[1]
+DELIVERY = str(ROOT / "tasks" / "delivery.yaml")
+CASE1 = str(ROOT / "tasks" / "case1.yaml")
+
+TINY = "num_steps: 64\nnum_minibatches: 2\nupdate_epochs: 2\nproj_iters: 2\nbaseline_steps: 64\n"
+
+
+@pytest.fixture
+def tiny_config(tmp_path) -> str:
+    p = tmp_path / "tiny.yaml"
+    p.write_text(TINY)
+    return str(p)
+
+
+@pytest.mark.slow
+def test_train_eval_plot(tmp_path, tiny_config, capsys):
+    out = tmp_path / "run"
+    rc = main(["train", DELIVERY, "--algo", "fspo_m", "--steps", "128", "--envs", "1",
+               "--out", str(out), "--config", tiny_config, "--vector", "sync"])
+    assert rc == 0
+    text = capsys.readouterr().out
+    assert "step" in text and "sps" in text and "nu" in text and "mu" in text
+    for name in ("config.yaml", "episodes.csv", "updates.csv", "policy.pt", "checkpoint.pt"):
+        assert (out / name).exists(), name
+    assert (out / "baseline" / "policy.pt").exists()  # pi_B trained first and recorded
+    assert main(["eval", str(out), "--episodes", "2", "--gif", str(tmp_path / "e.gif")]) == 0
+    text = capsys.readouterr().out
+    assert "safety rate" in text and "task completion rate" in text
+    assert (tmp_path / "e.gif").stat().st_size > 0
+    assert main(["plot", str(out), str(out / "baseline"), "-o", str(tmp_path / "f.png")]) == 0
+    assert (tmp_path / "f.png").read_bytes()[:4] == b"\x89PNG"
+    # resume of a finished run with a larger budget continues it
+    assert main(["train", DELIVERY, "--algo", "fspo_m", "--steps", "192", "--envs", "1",
+                 "--out", str(out), "--config", tiny_config, "--vector", "sync",
+                 "--resume"]) == 0
+    assert "resumed at step 128" in capsys.readouterr().out
+
+
+def user_error(argv: list[str], capsys) -> str:
+    rc = main(argv)
+    err = capsys.readouterr().err
+    assert rc == 2, err
+    assert "Traceback" not in err and err.count("\n") == 1
+    return err
+
+
+def test_missing_task(tmp_path, capsys):
+    err = user_error(["train", str(tmp_path / "nope.yaml")], capsys)
+    assert "nope.yaml" in err and "no such task file" in err
+
+
+def test_bad_config_key_names_file_and_line(tmp_path, capsys):
+    cfg = tmp_path / "bad.yaml"
+    cfg.write_text("num_steps: 64\nclip_epsilon: 0.1\n")
+    err = user_error(["train", DELIVERY, "--config", str(cfg)], capsys)
+    assert "bad.yaml:2" in err and "clip_epsilon" in err and "did you mean 'clip_eps'" in err
+
+
+def test_bad_config_value(tmp_path, capsys):
+    cfg = tmp_path / "bad.yaml"
+    cfg.write_text("gamma: 1.5\n")
+    err = user_error(["train", DELIVERY, "--config", str(cfg)], capsys)
+    assert "gamma" in err and "(0, 1)" in err
+
+
+def test_resume_needs_out(capsys):
+    assert "--out" in user_error(["train", DELIVERY, "--resume"], capsys)
+
+
+def test_corrupt_baseline(tmp_path, capsys):
+    bad = tmp_path / "b.pt"
+    bad.write_bytes(b"garbage")
+    err = user_error(["train", DELIVERY, "--baseline", str(bad), "--out", str(tmp_path / "r"),
+                      "--vector", "sync", "--envs", "1"], capsys)
+    assert "b.pt" in err
+
+
+def test_baseline_of_another_task(tmp_path, tiny_config, capsys):
+    base = tmp_path / "base"
+    assert main(["train", CASE1, "--algo", "ppo", "--steps", "64", "--envs", "1",
+                 "--out", str(base), "--config", tiny_config, "--vector", "sync"]) == 0
+    capsys.readouterr()
+    err = user_error(["train", DELIVERY, "--baseline", str(base), "--out", str(tmp_path / "r"),
+                      "--config", tiny_config, "--vector", "sync", "--envs", "1"], capsys)
+    assert "observation shape" in err and "action shape" in err and "delivery.yaml" in err
+
+
+def test_eval_errors(tmp_path, capsys):
+    assert "no such checkpoint" in user_error(["eval", str(tmp_path / "x.pt")], capsys)
+    (tmp_path / "x.pt").write_bytes(b"PK\x03\x04broken zip")
+    assert "x.pt" in user_error(["eval", str(tmp_path / "x.pt")], capsys)
+
+
+def test_plot_errors(tmp_path, capsys):
+    assert "episodes.csv" in user_error(["plot", str(tmp_path), "-o", "f.png"], capsys)
