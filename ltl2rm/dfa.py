@@ -121,8 +121,8 @@ def _build(f: Formula) -> DFA:
             accepting[v] = good
 
     # 3. minimise, 4. verify
-    blocks = _minimise(delta, accepting, comps, graph)
-    dfa_delta, dfa_acc, reps = _quotient(delta, accepting, blocks)
+    blocks, colour = _minimise(delta, accepting, comps, graph)
+    dfa_delta, dfa_acc, reps = _quotient(delta, colour, blocks)
     text = to_text(f)
     _verify(dfa_delta, dfa_acc, tgba_of(f, True), tgba_of(f, False), text)
 
@@ -179,8 +179,12 @@ def _cycle(comp: list[int], delta: list[list[int]]) -> list[int]:
 
 def _minimise(
     delta: list[list[int]], accepting: list[bool], comps: list[list[int]], graph: list[list[int]]
-) -> list[int]:
-    """Loding's normalised colouring, then Moore refinement; block number per state."""
+) -> tuple[list[int], list[int]]:
+    """Loding's normalised colouring, then Moore refinement: (block, colour) per state.
+
+    A block may join a transient state with states of an SCC of the same colour, so the
+    quotient must take acceptance from the colour's parity, not from a representative.
+    """
     n = len(delta)
     colour = [0] * n
     scc_of = [0] * n
@@ -208,14 +212,17 @@ def _minimise(
         ids: dict[tuple[int, ...], int] = {}
         new = [ids.setdefault(s, len(ids)) for s in sig]
         if len(ids) == count:
-            return new
+            return new, colour
         block, count = new, len(ids)
 
 
 def _quotient(
-    delta: list[list[int]], accepting: list[bool], blocks: list[int]
+    delta: list[list[int]], colour: list[int], blocks: list[int]
 ) -> tuple[list[list[int]], list[bool], list[int]]:
-    """The quotient automaton, states renumbered in BFS order from the initial state 0."""
+    """The quotient automaton, states renumbered in BFS order from the initial state 0.
+
+    Accepting: the states of non-trivial SCCs whose (SCC-constant) colour is even.
+    """
     order = {blocks[0]: 0}
     reps = [0]
     rows: list[list[int]] = []
@@ -230,7 +237,15 @@ def _quotient(
             row.append(order[b])
         rows.append(row)
         i += 1
-    return rows, [accepting[r] for r in reps], reps
+    n = len(reps)
+    graph = [sorted(set(row)) for row in rows]
+    accepting = [False] * n
+    for comp in sccs(n, graph):
+        if len(comp) > 1 or comp[0] in graph[comp[0]]:
+            even = colour[reps[comp[0]]] % 2 == 0
+            for v in comp:
+                accepting[v] = even
+    return rows, accepting, reps
 
 
 def _status(delta: list[list[int]], accepting: list[bool]) -> list[Status]:

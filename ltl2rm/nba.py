@@ -17,7 +17,10 @@ The translation of Gastin & Oddoux (CAV 2001, "Fast LTL to Buchi automata transl
    (a branch that stays in `a U b` forever never fulfils b). Dominated choices (larger target and
    fewer marks) are dropped, and states with an empty language are pruned.
 3. Degeneralisation by the counter construction: states (S, i), i = number of marks seen in order
-   since the last accepting visit; level k (all marks seen) is accepting.
+   since the last accepting visit; level k (all marks seen) is accepting. The counter restarts
+   at 0 on transitions between SCCs and inside SCCs that cannot accept.
+4. Both automata are reduced by merging bisimilar states (same acceptance, equivalent
+   successors letter by letter), which keeps their languages.
 
 Everything runs on int bitmasks (letters, guards, state sets), which keeps the 55 DAC patterns
 well inside the benchmark budget of `bench/compile.py`.
@@ -343,6 +346,22 @@ def degeneralize(tgba: TGBA) -> NBA:
         succ = tuple(tuple(tuple(t for t, _ in row) for row in s) for s in tgba.succ)
         acc = frozenset(range(len(succ)))
         return _trim(NBA(atoms=tgba.atoms, names=tgba.names, initial=0, succ=succ, accepting=acc))
+    # Levels only matter inside accepting SCCs, where an accepting run ends: a transition into
+    # another SCC, or within one that cannot accept, restarts at level 0 (fewer states).
+    n = len(tgba.names)
+    graph = [sorted({t for row in tgba.succ[s] for t, _ in row}) for s in range(n)]
+    scc_id = [0] * n
+    good_scc: list[bool] = []
+    for ci, comp in enumerate(sccs(n, graph)):
+        inside = set(comp)
+        marks, cycle = 0, False
+        for v in comp:
+            scc_id[v] = ci
+            for row in tgba.succ[v]:
+                for t, m in row:
+                    if t in inside:
+                        cycle, marks = True, marks | m
+        good_scc.append(cycle and marks == (1 << k) - 1)
     pairs: list[tuple[int, int]] = [(tgba.initial, 0)]
     index = {pairs[0]: 0}
     rows: list[tuple[tuple[int, ...], ...]] = []
@@ -355,8 +374,11 @@ def degeneralize(tgba: TGBA) -> NBA:
             targets = []
             for t, m in tgba.succ[s][letter]:
                 j = start
-                while j < k and m >> j & 1:
-                    j += 1
+                if scc_id[t] != scc_id[s] or not good_scc[scc_id[t]]:
+                    j = 0
+                else:
+                    while j < k and m >> j & 1:
+                        j += 1
                 key = (t, j)
                 if key not in index:
                     index[key] = len(pairs)
@@ -427,8 +449,82 @@ def _trim_keep(nba: NBA, n: int) -> tuple[NBA, list[int]]:
 def tgba_of(formula: Formula, negate: bool = False) -> TGBA:
     """The TGBA of `formula` (or of its negation), memoised: to_ldba and to_dfa share it."""
     core, root = core_of(formula, negate)
-    return build_tgba(core, root)
+    return reduce_tgba(build_tgba(core, root))
 
 
 def nba_of(formula: Formula, negate: bool = False) -> NBA:
-    return degeneralize(tgba_of(formula, negate))
+    return reduce_nba(degeneralize(tgba_of(formula, negate)))
+
+
+def _bisimulation(n: int, initial_block: list[int], signature) -> list[int]:
+    """Coarsest stable refinement of `initial_block`; `signature(q, block)` sees successors."""
+    block, count = initial_block, len(set(initial_block))
+    while True:
+        ids: dict[object, int] = {}
+        new = [ids.setdefault((block[q], signature(q, block)), len(ids)) for q in range(n)]
+        if len(ids) == count:
+            return new
+        block, count = new, len(ids)
+
+
+def _quotient_order(n: int, block: list[int], initial: int, succ_states) -> list[int]:
+    """One representative per block, in BFS order from the initial state."""
+    reps, seen = [initial], {block[initial]}
+    for q in reps:
+        for t in succ_states(q):
+            if block[t] not in seen:
+                seen.add(block[t])
+                reps.append(t)
+    return reps
+
+
+def reduce_tgba(tgba: TGBA) -> TGBA:
+    """Merge bisimilar states (same marks to equivalent successors on every letter)."""
+    n = len(tgba.names)
+
+    def sig(q: int, block: list[int]) -> tuple[frozenset[tuple[int, int]], ...]:
+        return tuple(frozenset((block[t], m) for t, m in row) for row in tgba.succ[q])
+
+    block = _bisimulation(n, [0] * n, sig)
+    if len(set(block)) == n:
+        return tgba
+    reps = _quotient_order(
+        n, block, tgba.initial, lambda q: [t for r in tgba.succ[q] for t, _ in r]
+    )
+    new_of = {block[r]: i for i, r in enumerate(reps)}
+    succ = tuple(
+        tuple(tuple(sorted({(new_of[block[t]], m) for t, m in row})) for row in tgba.succ[r])
+        for r in reps
+    )
+    return TGBA(
+        atoms=tgba.atoms,
+        names=tuple(tgba.names[r] for r in reps),
+        masks=tuple(tgba.masks[r] for r in reps),
+        initial=0,
+        succ=succ,
+        num_marks=tgba.num_marks,
+    )
+
+
+def reduce_nba(nba: NBA) -> NBA:
+    """Merge bisimilar states (same acceptance, equivalent successors on every letter)."""
+    n = len(nba.names)
+
+    def sig(q: int, block: list[int]) -> tuple[frozenset[int], ...]:
+        return tuple(frozenset(block[t] for t in ts) for ts in nba.succ[q])
+
+    block = _bisimulation(n, [int(q in nba.accepting) for q in range(n)], sig)
+    if len(set(block)) == n:
+        return nba
+    reps = _quotient_order(n, block, nba.initial, lambda q: [t for ts in nba.succ[q] for t in ts])
+    new_of = {block[r]: i for i, r in enumerate(reps)}
+    succ = tuple(
+        tuple(tuple(sorted({new_of[block[t]] for t in ts})) for ts in nba.succ[r]) for r in reps
+    )
+    return NBA(
+        atoms=nba.atoms,
+        names=tuple(nba.names[r] for r in reps),
+        initial=0,
+        succ=succ,
+        accepting=frozenset(i for i, r in enumerate(reps) if r in nba.accepting),
+    )

@@ -28,7 +28,14 @@ The pipeline (issue 2):
    forever, and these give an infinite strictly decreasing chain of subsets, which cannot exist.
    Jumping only at accepting NBA states therefore suffices.
 
-Two shortcuts give smaller automata, with every state in the accepting component and no
+The same breakpoint idea also runs on the generalized automaton directly
+(`semi_determinize_tgba`, as Seminator does for transition-based generalized Buchi automata):
+accepting-component states (R, B, i) track the runs that took a transition with mark i since
+the last breakpoint, and the level i advances at each breakpoint; jumps go only to states of
+accepting SCCs (an accepting run ends in one). Neither construction always wins, so
+`to_ldba` builds both and keeps the smaller.
+
+Two shortcuts give smaller automata still, with every state in the accepting component and no
 epsilon-moves: an obligation formula gets its minimal weak deterministic automaton
 (`ltl2rm.dfa`; the Buchi states are those of its accepting SCCs), and a deterministic NBA is
 returned as it is (whichever of the two is smaller). States from which no accepting cycle is
@@ -41,21 +48,25 @@ from ltl2rm.ast import Formula
 from ltl2rm.automata import DFA, LDBA, Edge, NotObligationError, Status
 from ltl2rm.core import as_formula, bits, to_text
 from ltl2rm.dfa import to_dfa
-from ltl2rm.nba import NBA, live_states, nba_of, unique_names
+from ltl2rm.nba import NBA, TGBA, live_states, nba_of, sccs, tgba_of, unique_names
 
 
 def to_ldba(formula: Formula | str) -> LDBA:
     """The LDBA of `formula` (a `Formula` or its text in Spot syntax)."""
     f = as_formula(formula)
-    nba = nba_of(f)
+    text = to_text(f)
+    candidates = []
     try:
-        dfa = to_dfa(f)
+        candidates.append(ldba_of_dfa(to_dfa(f)))
     except NotObligationError:
-        return ldba_of_nba(nba, to_text(f))
-    live = sum(1 for st in dfa.status if st is not Status.VIOLATED)
-    if nba.is_deterministic and len(nba.names) < live:
-        return ldba_of_nba(nba, to_text(f))
-    return ldba_of_dfa(dfa)
+        pass
+    nba = nba_of(f)
+    if nba.is_deterministic:
+        candidates.append(ldba_of_nba(nba, text))
+    if not candidates:
+        candidates = [semi_determinize(nba, text), semi_determinize_tgba(tgba_of(f), text)]
+    # the smallest; on ties the first (the DFA's residual names read best)
+    return min(candidates, key=lambda a: len(a.states))
 
 
 def ldba_of_dfa(dfa: DFA) -> LDBA:
@@ -151,15 +162,46 @@ def semi_determinize(nba: NBA, text: str = "") -> LDBA:
         pair_rows.append(row)
         i += 1
 
-    # one graph over both components: subsets 0..m-1, pairs m..m+p-1
-    m = len(subsets)
-    total = m + len(pairs)
-    rows = [[t for t in row] for row in sub_rows] + [
-        [t + m if t >= 0 else -1 for t in row] for row in pair_rows
+    accepting = {j for j, (r, b) in enumerate(pairs) if b == r and r}
+
+    def set_name(states: int) -> str:
+        return "{" + ", ".join(nba.names[q] for q in bits(states)) + "}"
+
+    return _assemble(
+        nba.atoms,
+        [set_name(s) for s in subsets],
+        sub_rows,
+        jumps,
+        [f"({set_name(r)} | {set_name(b)})" for r, b in pairs],
+        pair_rows,
+        accepting,
+        text,
+    )
+
+
+def _assemble(
+    atoms: tuple[str, ...],
+    sub_names: list[str],
+    sub_rows: list[list[int]],
+    jumps: list[list[int]],
+    acc_names: list[str],
+    acc_rows: list[list[int]],
+    acc_states: set[int],
+    text: str,
+) -> LDBA:
+    """Both components as one LDBA, without the states that reach no accepting cycle.
+
+    Rows give the successor per letter (-1: none); accepting-component indices in `jumps`,
+    `acc_rows` and `acc_states` count from 0 within that component.
+    """
+    m = len(sub_rows)
+    total = m + len(acc_rows)
+    rows = [list(row) for row in sub_rows] + [
+        [t + m if t >= 0 else -1 for t in row] for row in acc_rows
     ]
-    eps = [[p + m for p in js] for js in jumps] + [[] for _ in pairs]
+    eps = [[p + m for p in js] for js in jumps] + [[] for _ in acc_rows]
     graph = [sorted({t for t in rows[s] if t >= 0} | set(eps[s])) for s in range(total)]
-    accepting = {m + j for j, (r, b) in enumerate(pairs) if b == r and r}
+    accepting = {m + j for j in acc_states}
 
     def good(comp: list[int]) -> bool:
         has_cycle = len(comp) > 1 or comp[0] in graph[comp[0]]
@@ -170,17 +212,9 @@ def semi_determinize(nba: NBA, text: str = "") -> LDBA:
     keep = [s for s in range(total) if live[s]]
     renum = {old: new for new, old in enumerate(keep)}
     delta = tuple(tuple(renum[t] if t >= 0 and live[t] else -1 for t in rows[s]) for s in keep)
-
-    def set_name(states: int) -> str:
-        return "{" + ", ".join(nba.names[q] for q in bits(states)) + "}"
-
-    names = [set_name(subsets[s]) for s in keep if s < m]
-    for s in keep:
-        if s >= m:
-            r, b = pairs[s - m]
-            names.append(f"({set_name(r)} | {set_name(b)})")
+    names = [sub_names[s] if s < m else acc_names[s - m] for s in keep]
     return LDBA(
-        atoms=nba.atoms,
+        atoms=atoms,
         states=unique_names(names),
         initial=0,
         edges=_edges(tuple(tuple(() if t < 0 else (t,) for t in row) for row in delta)),
@@ -206,3 +240,110 @@ def _edges(succ: tuple[tuple[tuple[int, ...], ...], ...]) -> tuple[Edge, ...]:
             for t in targets:
                 guards[q, t] = guards.get((q, t), 0) | 1 << letter
     return tuple(Edge(s, t, g) for (s, t), g in sorted(guards.items()))
+
+
+def semi_determinize_tgba(tgba: TGBA, text: str = "") -> LDBA:
+    """Generalised breakpoint construction on the TGBA itself (no degeneralisation first).
+
+    Accepting-component states are (R, B, i): R the TGBA states reached since the jump, B those
+    reached by a path that took a transition with mark i since the last breakpoint. When B == R
+    (a breakpoint for mark i) the next level i + 1 (mod k) starts from B = {}; the states with
+    B == R != {} at level k - 1 are the Buchi states. Jumps go to ({q}, {}, 0) for the TGBA
+    states q of accepting SCCs only: an accepting run ends in one.
+    """
+    k = max(tgba.num_marks, 1)
+    all_marks = (1 << tgba.num_marks) - 1
+    letters = range(1 << len(tgba.atoms))
+    n = len(tgba.names)
+    post_all = [[0] * len(letters) for _ in range(n)]
+    post_mark = [[[0] * len(letters) for _ in range(n)] for _ in range(k)]
+    for s in range(n):
+        for letter in letters:
+            for t, m in tgba.succ[s][letter]:
+                post_all[s][letter] |= 1 << t
+                for i in range(k):
+                    if tgba.num_marks == 0 or m >> i & 1:
+                        post_mark[i][s][letter] |= 1 << t
+    graph = [sorted({t for row in tgba.succ[s] for t, _ in row}) for s in range(n)]
+    in_good = 0
+    for comp in sccs(n, graph):
+        inside = set(comp)
+        marks = 0
+        for s in comp:
+            for row in tgba.succ[s]:
+                for t, m in row:
+                    if t in inside:
+                        marks |= m | (1 << 30)  # bit 30: the component has a cycle
+        if marks >> 30 and marks & all_marks == all_marks:
+            for s in comp:
+                in_good |= 1 << s
+
+    def post(states: int, letter: int, table: list[list[int]]) -> int:
+        out = 0
+        for q in bits(states):
+            out |= table[q][letter]
+        return out
+
+    subsets = [1 << tgba.initial]
+    sub_index = {subsets[0]: 0}
+    sub_rows: list[list[int]] = []
+    i = 0
+    while i < len(subsets):
+        row = []
+        for letter in letters:
+            t = post(subsets[i], letter, post_all)
+            if t and t not in sub_index:
+                sub_index[t] = len(subsets)
+                subsets.append(t)
+            row.append(sub_index[t] if t else -1)
+        sub_rows.append(row)
+        i += 1
+
+    triples: list[tuple[int, int, int]] = []
+    index: dict[tuple[int, int, int], int] = {}
+
+    def triple(p: tuple[int, int, int]) -> int:
+        if p not in index:
+            index[p] = len(triples)
+            triples.append(p)
+        return index[p]
+
+    jumps = [[triple((1 << q, 0, 0)) for q in bits(s & in_good)] for s in subsets]
+    rows_acc: list[list[int]] = []
+    i = 0
+    while i < len(triples):
+        r, b, level = triples[i]
+        if b == r:
+            level, base = (level + 1) % k, 0
+        else:
+            base = b
+        row = []
+        for letter in letters:
+            r2 = post(r, letter, post_all)
+            if not r2:
+                row.append(-1)
+                continue
+            b2 = post(base, letter, post_all) | post(r, letter, post_mark[level])
+            row.append(triple((r2, b2, level)))
+        rows_acc.append(row)
+        i += 1
+    accepting = {j for j, (r, b, level) in enumerate(triples) if b == r and r and level == k - 1}
+
+    def set_name(states: int) -> str:
+        return "{" + ", ".join(tgba.names[q] for q in bits(states)) + "}"
+
+    def pair_name(p: tuple[int, int, int]) -> str:
+        r, b, level = p
+        suffix = f" [{level}]" if k > 1 else ""
+        return f"({set_name(r)} | {set_name(b)}){suffix}"
+
+    return _assemble(
+        tgba.atoms,
+        [set_name(s) for s in subsets],
+        sub_rows,
+        jumps,
+        [pair_name(p) for p in triples],
+        rows_acc,
+        accepting,
+        text,
+    )

@@ -207,3 +207,53 @@ def test_non_obligation_formulas_are_refused_with_a_hint(text):
         to_dfa(text)
     with pytest.raises(NotObligationError):  # the memoised failure raises again
         to_dfa(text)
+
+
+def test_block_of_a_transient_and_an_accepting_state_stays_accepting():
+    # Regression: minimisation merged the transient initial state into a block with an
+    # accepting SCC state; taking acceptance from the representative made the SCC mixed.
+    f = parse("!(((b W a) & b) U (F c xor (a & b)) U b)")
+    dfa = to_dfa(f)
+    prefix = (frozenset({"a"}), frozenset(), frozenset())
+    loop = (frozenset(), frozenset({"c"}), frozenset())
+    assert satisfies(f, prefix, loop)
+    assert weak_accepts(dfa, prefix, loop)
+    colour = _scc_colour(dfa)  # every SCC uniformly accepting or rejecting
+    for q, c in colour.items():
+        assert c is None or c == (q in dfa.accepting)
+        assert c is not None or q not in dfa.accepting
+
+
+def test_random_formulas_weak_acceptance_and_uniform_sccs():
+    """Seeded random formulas over three atoms (about 150 obligations, 20 lassos each)."""
+    from ltl2rm import ast
+
+    rng = random.Random(99)
+    atoms = [ast.Atom("a"), ast.Atom("b"), ast.Atom("c")]
+    unary = (ast.Not, ast.Next, ast.Finally, ast.Globally)
+    binary = (
+        ast.And, ast.Or, ast.Implies, ast.Equiv, ast.Xor,
+        ast.Until, ast.WeakUntil, ast.Release, ast.StrongRelease,
+    )
+
+    def gen(depth: int) -> ast.Formula:
+        if depth == 0 or rng.random() < 0.25:
+            return rng.choice(atoms)
+        if rng.random() < 0.4:
+            return rng.choice(unary)(gen(depth - 1))
+        return rng.choice(binary)(gen(depth - 1), gen(depth - 1))
+
+    checked = 0
+    for _ in range(300):
+        f = gen(5)
+        try:
+            dfa = to_dfa(f)
+        except NotObligationError:
+            continue
+        checked += 1
+        for q, c in _scc_colour(dfa).items():
+            assert c is None or c == (q in dfa.accepting), f
+        for _ in range(20):
+            prefix, loop = random_lasso(rng, ["a", "b", "c"])
+            assert weak_accepts(dfa, prefix, loop) is satisfies(f, prefix, loop), (f, prefix, loop)
+    assert checked > 100

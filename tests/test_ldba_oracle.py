@@ -3,7 +3,7 @@
 Every formula of tests/data/dac_patterns.ltl (Dwyer et al.'s specification patterns, as in
 Spot's `genltl --dac-patterns`) and tests/data/p_patterns.ltl is checked on hundreds of
 seeded random lassos, for the automaton `to_ldba` returns and for the breakpoint
-construction forced on its NBA.
+constructions forced on its NBA (`semi_determinize`) and on its TGBA (`semi_determinize_tgba`).
 """
 
 from __future__ import annotations
@@ -16,8 +16,8 @@ import pytest
 from oracle import ldba_accepts, random_lasso, read_formulas, satisfies
 
 from ltl2rm import parse, to_ldba
-from ltl2rm.nba import nba_of
-from ltl2rm.translate import semi_determinize
+from ltl2rm.nba import nba_of, tgba_of
+from ltl2rm.translate import semi_determinize, semi_determinize_tgba
 
 DATA = Path(__file__).parent / "data"
 PATTERNS = read_formulas(DATA / "dac_patterns.ltl") + read_formulas(DATA / "p_patterns.ltl")
@@ -34,13 +34,13 @@ def _agree(text: str, lassos: int, seed: int) -> None:
     rng = random.Random(seed)
     auto = to_ldba(f)
     semi = semi_determinize(nba_of(f))
-    accepted = 0
+    gen = semi_determinize_tgba(tgba_of(f))
     for _ in range(lassos):
         prefix, loop = random_lasso(rng, atoms)
         expected = satisfies(f, prefix, loop)
-        accepted += expected
         assert ldba_accepts(auto, prefix, loop) is expected, (text, prefix, loop)
         assert ldba_accepts(semi, prefix, loop) is expected, (text, prefix, loop, "breakpoint")
+        assert ldba_accepts(gen, prefix, loop) is expected, (text, prefix, loop, "generalized")
 
 
 @pytest.mark.parametrize("text", PATTERNS[::5])

@@ -10,8 +10,8 @@ from strategies import formulas, lassos
 
 from ltl2rm import LDBA, parse, to_ldba
 from ltl2rm.automata import all_letters_guard
-from ltl2rm.nba import nba_of
-from ltl2rm.translate import semi_determinize
+from ltl2rm.nba import nba_of, tgba_of
+from ltl2rm.translate import semi_determinize, semi_determinize_tgba
 
 A = frozenset({"a"})
 B = frozenset({"b"})
@@ -89,6 +89,20 @@ def test_true_and_false():
     assert not f.accepting
 
 
+def test_generalized_breakpoint_names_levels():
+    # two marks (F a and F b under G): level suffixes [0] / [1] on the breakpoint states
+    ldba = semi_determinize_tgba(tgba_of(parse("G F a & G F b")))
+    check_shape(ldba)
+    assert ldba.epsilon
+    names = [ldba.states[q] for q in ldba.accepting_component]
+    assert any(n.endswith("[0]") for n in names) and any(n.endswith("[1]") for n in names)
+    assert all(ldba.states[q].endswith("[1]") for q in ldba.accepting)
+    both = frozenset({"a", "b"})
+    assert ldba_accepts(ldba, (), (A, B))
+    assert ldba_accepts(ldba, (), (both,))
+    assert not ldba_accepts(ldba, (B,), (A,))
+
+
 def test_semi_determinize_names_and_shape():
     ldba = semi_determinize(nba_of(parse("G F a & F G b")))
     check_shape(ldba)
@@ -118,6 +132,7 @@ def test_known_words(text, prefix, loop, expected):
     assert satisfies(f, prefix, loop) is expected  # the oracle agrees with the hand answer
     assert ldba_accepts(to_ldba(f), prefix, loop) is expected
     assert ldba_accepts(semi_determinize(nba_of(f)), prefix, loop) is expected
+    assert ldba_accepts(semi_determinize_tgba(tgba_of(f)), prefix, loop) is expected
 
 
 @settings(max_examples=150, deadline=None)
@@ -129,8 +144,11 @@ def test_random_formulas_against_the_oracle(f, words):
     ldba = to_ldba(f)
     check_shape(ldba)
     semi = semi_determinize(nba_of(f))
+    gen = semi_determinize_tgba(tgba_of(f))
     check_shape(semi)
+    check_shape(gen)
     for prefix, loop in words:
         expected = satisfies(f, prefix, loop)
         assert ldba_accepts(ldba, prefix, loop) is expected
         assert ldba_accepts(semi, prefix, loop) is expected
+        assert ldba_accepts(gen, prefix, loop) is expected
