@@ -211,6 +211,8 @@ class _ToAst(Transformer):
 @cache
 def _lark() -> Lark:
     grammar = (Path(__file__).parent / "ltl.lark").read_text()
+    # The transformer runs inside the LALR parser, on each reduction: no recursion over the
+    # tree, so a conjunction of thousands of clauses parses as well as a short one.
     return Lark(
         grammar,
         parser="lalr",
@@ -218,6 +220,7 @@ def _lark() -> Lark:
         postlex=SplitWords(),
         propagate_positions=True,
         maybe_placeholders=False,
+        transformer=_ToAst(),
     )
 
 
@@ -230,8 +233,9 @@ def parse(text: str) -> ast.Formula:
             text, 1, 1, "empty formula", "write an LTL formula, e.g. `F goal` or `!hazard U goal`"
         )
     try:
-        tree = _lark().parse(text)
-        return _ToAst().transform(tree)
+        result = _lark().parse(text)
+        assert isinstance(result, ast.Formula)
+        return result
     except _WordError as exc:
         raise exc.at(text) from None
     except UnexpectedInput as exc:
