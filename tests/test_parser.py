@@ -149,3 +149,17 @@ def test_quoted_atoms_keep_their_text() -> None:
 def test_parse_rejects_non_strings() -> None:
     with pytest.raises(TypeError):
         parse(42)  # type: ignore[arg-type]
+
+
+def test_long_conjunction_parses_without_recursion() -> None:
+    # 3000 clauses: the AST is built during the LALR parse, not by recursing over a tree.
+    f = parse(" & ".join(f"p{i}" for i in range(3000)))
+    depth = 0
+    while isinstance(f, And):
+        assert f.right == Atom(f"p{2999 - depth}")
+        f, depth = f.left, depth + 1
+    assert (f, depth) == (Atom("p0"), 2999)
+
+
+def test_deep_parentheses_parse() -> None:
+    assert parse("(" * 2000 + "a" + ")" * 2000) == a
