@@ -7,9 +7,12 @@ kept, not expanded, so the result stays close to what was written. The automata
 constructions of `ltl2rm.translate` and `ltl2rm.dfa` start from it.
 
 `simplify(f)`: bottom-up rewrites that never change the set of models and keep automata
-small (constant folding, idempotence, `F F a = F a`, `true U a = F a`, `F G F a = G F a`,
-...). Each rule is checked against an independent lasso-word evaluator in
-tests/test_simplify.py.
+small: constant folding, idempotence and absorption, `F F a = F a`, `true U a = F a`,
+`F G F a = G F a`, `F(a U b) = F b`, `G(a R b) = G b`, `a U (a U b) = a U b`, and pulling
+operators out that distribute: `F a | F b = F(a | b)`, `G a & G b = G(a & b)`, `X` over both,
+`G F a | G F b = G F(a | b)`, `(a U c) & (b U c) = (a & b) U c`,
+`(a U b) | (a U c) = a U (b | c)`. Each rule is checked against an independent lasso-word
+evaluator in tests/test_simplify.py.
 
     >>> from ltl2rm.parser import parse
     >>> str(nnf(parse("!(a U (b -> X c))")))
@@ -151,14 +154,50 @@ def _unary(kind: type, a: Formula) -> Formula:
             return a
         if isinstance(a, ast.Globally) and isinstance(a.arg, ast.Finally):  # F G F a = G F a
             return a
+        if isinstance(a, ast.Until):  # F(a U b) = F b
+            return ast.Finally(a.right)
         return ast.Finally(a)
     if kind is ast.Globally:
         if isinstance(a, ast.Globally):  # G G a = G a
             return a
         if isinstance(a, ast.Finally) and isinstance(a.arg, ast.Globally):  # G F G a = F G a
             return a
+        if isinstance(a, ast.Release):  # G(a R b) = G b
+            return ast.Globally(a.right)
         return ast.Globally(a)
     raise TypeError(kind)
+
+
+def _merge(kind: type, a: Formula, b: Formula) -> Formula:
+    """Operators that distribute over `kind` (And or Or) pulled out of its two operands."""
+    same = type(a) is type(b)
+    if kind is ast.Or:
+        if same and isinstance(a, ast.Finally | ast.Next):  # F a | F b = F(a | b); X alike
+            return type(a)(ast.Or(a.children()[0], b.children()[0]))
+        if _gf(a) and _gf(b):  # G F a | G F b = G F(a | b)
+            return ast.Globally(ast.Finally(ast.Or(_inner(a), _inner(b))))
+        if same and isinstance(a, ast.Until) and isinstance(b, ast.Until) and a.left == b.left:
+            return ast.Until(a.left, ast.Or(a.right, b.right))  # a U b | a U c = a U (b | c)
+        return ast.Or(a, b)
+    if same and isinstance(a, ast.Globally | ast.Next):  # G a & G b = G(a & b); X alike
+        return type(a)(ast.And(a.children()[0], b.children()[0]))
+    if _fg(a) and _fg(b):  # F G a & F G b = F G(a & b)
+        return ast.Finally(ast.Globally(ast.And(_inner(a), _inner(b))))
+    if same and isinstance(a, ast.Until) and isinstance(b, ast.Until) and a.right == b.right:
+        return ast.Until(ast.And(a.left, b.left), a.right)  # a U c & b U c = (a & b) U c
+    return ast.And(a, b)
+
+
+def _gf(f: Formula) -> bool:
+    return isinstance(f, ast.Globally) and isinstance(f.arg, ast.Finally)
+
+
+def _fg(f: Formula) -> bool:
+    return isinstance(f, ast.Finally) and isinstance(f.arg, ast.Globally)
+
+
+def _inner(f: Formula) -> Formula:
+    return f.children()[0].children()[0]
 
 
 def _binary(kind: type, a: Formula, b: Formula) -> Formula:
@@ -169,7 +208,11 @@ def _binary(kind: type, a: Formula, b: Formula) -> Formula:
             return b
         if b == TRUE:
             return a
-        return ast.And(a, b)
+        if isinstance(b, ast.Or) and a in (b.left, b.right):  # a & (a | c) = a
+            return a
+        if isinstance(a, ast.Or) and b in (a.left, a.right):
+            return b
+        return _merge(ast.And, a, b)
     if kind is ast.Or:
         if a == TRUE or b == TRUE or _complementary(a, b):
             return TRUE
@@ -177,7 +220,11 @@ def _binary(kind: type, a: Formula, b: Formula) -> Formula:
             return b
         if b == FALSE:
             return a
-        return ast.Or(a, b)
+        if isinstance(b, ast.And) and a in (b.left, b.right):  # a | (a & c) = a
+            return a
+        if isinstance(a, ast.And) and b in (a.left, a.right):
+            return b
+        return _merge(ast.Or, a, b)
     if kind is ast.Implies:
         if a == FALSE or b == TRUE or a == b:
             return TRUE
@@ -209,6 +256,10 @@ def _binary(kind: type, a: Formula, b: Formula) -> Formula:
                 return _negate(y)
         return ast.Xor(a, b)
     if kind is ast.Until:
+        if isinstance(b, ast.Until) and b.left == a:  # a U (a U c) = a U c
+            return b
+        if isinstance(a, ast.Until) and a.right == b:  # (c U b) U b = c U b
+            return a
         if b == TRUE or b == FALSE or a == b or a == FALSE:  # a U true, a U false, a U a, false U b
             return b
         if a == TRUE:  # true U b = F b

@@ -164,6 +164,23 @@ RULES = [
     ("true M a", "a"),
     ("false M a", "false"),
     ("a M a", "a"),
+    ("F(a U b)", "F b"),
+    ("G(a R b)", "G b"),
+    ("a U (a U b)", "a U b"),
+    ("(a U b) U b", "a U b"),
+    ("a & (a | b)", "a"),
+    ("(b | a) & a", "a"),
+    ("a | (b & a)", "a"),
+    ("F a | F b", "F(a | b)"),
+    ("G a & G b", "G(a & b)"),
+    ("X a & X b", "X(a & b)"),
+    ("X a | X b", "X(a | b)"),
+    ("G F a | G F b", "G F(a | b)"),
+    ("F G a & F G b", "F G(a & b)"),
+    ("(a U b) & (!a U b)", "b"),  # (a & !a) U b = false U b
+    ("(a U b) | (a U !b)", "true"),  # a U (b | !b) = a U true
+    ("(a U !b) & (b U !b)", "(a & b) U !b"),
+    ("(b U a) | (b U X a)", "b U (a | X a)"),
 ]
 
 
