@@ -369,7 +369,7 @@ def degeneralize(tgba: TGBA) -> NBA:
     while q < len(pairs):
         s, level = pairs[q]
         start = 0 if level == k else level
-        row = []
+        out_row: list[tuple[int, ...]] = []
         for letter in letters:
             targets = []
             for t, m in tgba.succ[s][letter]:
@@ -384,8 +384,8 @@ def degeneralize(tgba: TGBA) -> NBA:
                     index[key] = len(pairs)
                     pairs.append(key)
                 targets.append(index[key])
-            row.append(tuple(sorted(set(targets))))
-        rows.append(tuple(row))
+            out_row.append(tuple(sorted(set(targets))))
+        rows.append(tuple(out_row))
         q += 1
     acc = frozenset(i for i, (_, level) in enumerate(pairs) if level == k)
     raw = NBA(atoms=tgba.atoms, names=(), initial=0, succ=tuple(rows), accepting=acc)

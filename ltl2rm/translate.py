@@ -26,7 +26,10 @@ The pipeline (issue 2):
    Conversely, take an accepting NBA run rho and its accepting positions i1 < i2 < ...; if the
    jump to ({rho(i_j)}, {}) failed for every j, each failure leaves a run of R that avoids F
    forever, and these give an infinite strictly decreasing chain of subsets, which cannot exist.
-   Jumping only at accepting NBA states therefore suffices.
+   Jumping only at accepting NBA states therefore suffices. An accepting run also ends in one
+   SCC of the NBA, so the accepting component follows only the runs that stay in the SCC of
+   the state jumped to (delta restricted to that SCC), as Seminator does; the same argument
+   applies inside the SCC, and the breakpoint sets stay small.
 
 The same breakpoint idea also runs on the generalized automaton directly
 (`semi_determinize_tgba`, as Seminator does for transition-based generalized Buchi automata):
@@ -43,6 +46,8 @@ reachable are removed in every case.
 """
 
 from __future__ import annotations
+
+from collections.abc import Iterable
 
 from ltl2rm.ast import Formula
 from ltl2rm.automata import DFA, LDBA, Edge, NotObligationError, Status
@@ -114,13 +119,19 @@ def ldba_of_nba(nba: NBA, text: str = "") -> LDBA:
 def semi_determinize(nba: NBA, text: str = "") -> LDBA:
     """Step 3 of the module docstring (Courcoubetis & Yannakakis breakpoint construction)."""
     letters = range(1 << len(nba.atoms))
+    n = len(nba.names)
     succ_mask = [[_mask(ts) for ts in row] for row in nba.succ]
-    final = _mask(nba.accepting)
+    scc_of, cyclic = _scc_map(n, [sorted({t for ts in row for t in ts}) for row in nba.succ])
+    # the accepting component follows only runs that stay in the SCC of the jump (see module)
+    succ_in = [
+        [_mask(t for t in ts if scc_of[t] == scc_of[q]) for ts in nba.succ[q]] for q in range(n)
+    ]
+    final = _mask(q for q in nba.accepting if cyclic[scc_of[q]])
 
-    def post(states: int, letter: int) -> int:
+    def post(states: int, letter: int, table: list[list[int]] = succ_mask) -> int:
         out = 0
         for q in bits(states):
-            out |= succ_mask[q][letter]
+            out |= table[q][letter]
         return out
 
     # initial component: subset construction
@@ -157,8 +168,8 @@ def semi_determinize(nba: NBA, text: str = "") -> LDBA:
         base = 0 if b == r else b
         row = []
         for letter in letters:
-            r2 = post(r, letter)
-            row.append(pair((r2, post(base, letter) | (r2 & final))) if r2 else -1)
+            r2 = post(r, letter, succ_in)
+            row.append(pair((r2, post(base, letter, succ_in) | (r2 & final))) if r2 else -1)
         pair_rows.append(row)
         i += 1
 
@@ -225,7 +236,18 @@ def _assemble(
     )
 
 
-def _mask(states) -> int:
+def _scc_map(n: int, graph: list[list[int]]) -> tuple[list[int], list[bool]]:
+    """SCC number of every state, and whether each SCC has a cycle."""
+    scc_of = [0] * n
+    cyclic = []
+    for ci, comp in enumerate(sccs(n, graph)):
+        for v in comp:
+            scc_of[v] = ci
+        cyclic.append(len(comp) > 1 or comp[0] in graph[comp[0]])
+    return scc_of, cyclic
+
+
+def _mask(states: Iterable[int]) -> int:
     out = 0
     for q in states:
         out |= 1 << q
@@ -255,28 +277,25 @@ def semi_determinize_tgba(tgba: TGBA, text: str = "") -> LDBA:
     all_marks = (1 << tgba.num_marks) - 1
     letters = range(1 << len(tgba.atoms))
     n = len(tgba.names)
+    graph = [sorted({t for row in tgba.succ[s] for t, _ in row}) for s in range(n)]
+    scc_of, _ = _scc_map(n, graph)
     post_all = [[0] * len(letters) for _ in range(n)]
+    post_in = [[0] * len(letters) for _ in range(n)]  # successors inside the SCC only
     post_mark = [[[0] * len(letters) for _ in range(n)] for _ in range(k)]
+    scc_marks: dict[int, int] = {}
     for s in range(n):
         for letter in letters:
             for t, m in tgba.succ[s][letter]:
                 post_all[s][letter] |= 1 << t
+                if scc_of[t] != scc_of[s]:
+                    continue
+                post_in[s][letter] |= 1 << t
+                scc_marks[scc_of[s]] = scc_marks.get(scc_of[s], 0) | m
                 for i in range(k):
                     if tgba.num_marks == 0 or m >> i & 1:
                         post_mark[i][s][letter] |= 1 << t
-    graph = [sorted({t for row in tgba.succ[s] for t, _ in row}) for s in range(n)]
-    in_good = 0
-    for comp in sccs(n, graph):
-        inside = set(comp)
-        marks = 0
-        for s in comp:
-            for row in tgba.succ[s]:
-                for t, m in row:
-                    if t in inside:
-                        marks |= m | (1 << 30)  # bit 30: the component has a cycle
-        if marks >> 30 and marks & all_marks == all_marks:
-            for s in comp:
-                in_good |= 1 << s
+    # states of accepting SCCs: a cycle inside (an entry in scc_marks) carrying every mark
+    in_good = _mask(s for s in range(n) if scc_marks.get(scc_of[s], -1) & all_marks == all_marks)
 
     def post(states: int, letter: int, table: list[list[int]]) -> int:
         out = 0
@@ -289,14 +308,14 @@ def semi_determinize_tgba(tgba: TGBA, text: str = "") -> LDBA:
     sub_rows: list[list[int]] = []
     i = 0
     while i < len(subsets):
-        row = []
+        srow: list[int] = []
         for letter in letters:
             t = post(subsets[i], letter, post_all)
             if t and t not in sub_index:
                 sub_index[t] = len(subsets)
                 subsets.append(t)
-            row.append(sub_index[t] if t else -1)
-        sub_rows.append(row)
+            srow.append(sub_index[t] if t else -1)
+        sub_rows.append(srow)
         i += 1
 
     triples: list[tuple[int, int, int]] = []
@@ -317,15 +336,15 @@ def semi_determinize_tgba(tgba: TGBA, text: str = "") -> LDBA:
             level, base = (level + 1) % k, 0
         else:
             base = b
-        row = []
+        arow: list[int] = []
         for letter in letters:
-            r2 = post(r, letter, post_all)
+            r2 = post(r, letter, post_in)
             if not r2:
-                row.append(-1)
+                arow.append(-1)
                 continue
-            b2 = post(base, letter, post_all) | post(r, letter, post_mark[level])
-            row.append(triple((r2, b2, level)))
-        rows_acc.append(row)
+            b2 = post(base, letter, post_in) | post(r, letter, post_mark[level])
+            arow.append(triple((r2, b2, level)))
+        rows_acc.append(arow)
         i += 1
     accepting = {j for j, (r, b, level) in enumerate(triples) if b == r and r and level == k - 1}
 
