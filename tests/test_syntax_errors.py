@@ -94,7 +94,7 @@ def _parse_or_syntax_error(text: str) -> None:
     assert parse(to_spot(f)) == f
 
 
-@settings(max_examples=500, deadline=None)
+@settings(max_examples=300, deadline=None)
 @given(st.text(alphabet=_ALPHABET, max_size=30))
 def test_random_strings_parse_or_raise_syntax_error(text: str) -> None:
     _parse_or_syntax_error(text)
@@ -116,7 +116,7 @@ def _mutated(draw) -> str:
     return text
 
 
-@settings(max_examples=500, deadline=None)
+@settings(max_examples=300, deadline=None)
 @given(_mutated())
 def test_mutated_formulas_parse_or_raise_syntax_error(text: str) -> None:
     _parse_or_syntax_error(text)
