@@ -26,10 +26,11 @@ class TrainConfig:
     env_id: str = "fspo/Arena-v0"
     algo: str = "fspo_m"
     shaping: str = "rm+distance"  # passed to the env; metrics always use raw info["rm_reward"]
+    distance_weight: float = 10.0  # k of the arena's "rm+distance" potential (README, arena)
     seed: int = 0
     total_steps: int = 200_000  # env steps of this phase (the baseline has its own budget)
     num_envs: int = 2
-    num_steps: int = 512  # vector steps per rollout (batch = num_steps * num_envs)
+    num_steps: int = 1024  # vector steps per rollout (batch = num_steps * num_envs)
     gamma: float = 0.99
     gae_lambda: float = 0.95
     # Networks (Sec. III: Gaussian policy; critics for R, C, D).

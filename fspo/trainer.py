@@ -108,7 +108,10 @@ def _env_kwargs(cfg: TrainConfig) -> dict[str, Any]:
     # Arena envs take the task and the shaping; a generic env id gets no extra arguments.
     if not cfg.task:
         return {}
-    return {"task": cfg.task, "shaping": cfg.shaping, "gamma": cfg.gamma}
+    kwargs: dict[str, Any] = {"task": cfg.task, "shaping": cfg.shaping, "gamma": cfg.gamma}
+    if cfg.shaping == "rm+distance":
+        kwargs["distance_weight"] = cfg.distance_weight
+    return kwargs
 
 
 def make_env(cfg: TrainConfig, index: int, render_mode: str | None = None) -> gym.Env:

@@ -104,7 +104,7 @@ def test_driving_straight_into_an_obstacle_collides(tmp_path: Path) -> None:
     assert not info["collision"]
     hit_at = None
     for t in range(40):
-        _, _, terminated, truncated, info = env.step(np.array([1.0, 0.0], dtype=np.float32))
+        _, _, terminated, _, info = env.step(np.array([1.0, 0.0], dtype=np.float32))
         if info["collision"]:
             hit_at = t
             break
@@ -194,7 +194,7 @@ def test_vector_envs(kind: str) -> None:
         obs, infos = venv.reset(seed=[0, 1])
         assert obs.shape == (2, *venv.single_observation_space.shape)
         for _ in range(30):
-            obs, rew, term, trunc, infos = venv.step(venv.action_space.sample())
+            obs, rew, _, _, infos = venv.step(venv.action_space.sample())
             assert obs.shape[0] == 2 and rew.shape == (2,)
             assert infos["cost"].shape == (2,)
         obs, _ = venv.reset(seed=[5, 6])
@@ -208,3 +208,32 @@ def test_importing_fspo_is_light() -> None:
             "print(sorted(m for m in ('torch', 'pybullet') if m in sys.modules))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "[]"
+
+
+def test_rays_and_distance_agree_with_sphere_tracing() -> None:
+    """Analytic rays against marching along each ray on the distance field (an independent
+    computation), and the scalar distance against the batched numpy one, at random poses."""
+    from fspo.arena.geometry import Geometry
+
+    spec = load_task(CASE2)
+    geo = Geometry(spec)
+    rng = np.random.default_rng(0)
+    checked = 0
+    while checked < 40:
+        x, y, h = rng.uniform(0, 4), rng.uniform(0, 4), rng.uniform(-np.pi, np.pi)
+        d = geo.surface_distance(x, y)
+        assert d == pytest.approx(float(geo.center_clearance(np.array([x, y]))) - 0.15)
+        if d <= 0:
+            continue
+        checked += 1
+        rays = geo.rays(x, y, h)
+        for k, ang in enumerate(geo.ray_angles + h):
+            u = np.array([np.cos(ang), np.sin(ang)])
+            t = 0.0
+            while t < 0.15 + spec.robot.ray_range:
+                step = float(geo.center_clearance(np.array([x, y]) + t * u))
+                if step < 1e-9:
+                    break
+                t += step
+            expected = min(max(t - 0.15, 0.0), spec.robot.ray_range)
+            assert rays[k] == pytest.approx(expected, abs=1e-6)

@@ -71,7 +71,7 @@ def test_reset_resets_the_rm_state() -> None:
     env = gym.make("fspo/Arena-v0", task=CASE2)
     obs0, info0 = env.reset(seed=0)
     drive(env, [B])
-    _, r, _, _, info = teleport_step(env, FREE)
+    info = teleport_step(env, FREE)[4]
     assert info["rm_state"] != info0["rm_state"]
     obs, info = env.reset(seed=0)
     assert info["rm_state"] == info0["rm_state"] and np.array_equal(obs, obs0)

@@ -172,7 +172,8 @@ def test_narrow_gap_warns(tmp_path: Path) -> None:
 
 def test_gap_to_wall_warns(tmp_path: Path) -> None:
     # box k1 spans x in [3.5, 3.7]: 0.3 m from the wall at x = 4
-    text = BASE.replace("center: [3.0, 1.0], size: [0.4, 0.4]", "center: [3.6, 1.0], size: [0.2, 0.4]")
+    text = BASE.replace("center: [3.0, 1.0], size: [0.4, 0.4]",
+                        "center: [3.6, 1.0], size: [0.2, 0.4]")
     with pytest.warns(SpecWarning, match="gap to the wall is 0.300 m"):
         load_task(write(tmp_path, text))
 

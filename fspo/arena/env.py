@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import math
 import os
-from typing import Any
+from typing import Any, ClassVar
 
 import gymnasium as gym
 import numpy as np
@@ -26,10 +26,11 @@ from fspo.arena.geometry import Geometry
 from fspo.arena.spec import TaskSpec, cost_of_distance, load_task
 
 VEL_CLIP = 1.5
+CONTACT_RANGE = 0.05  # m: > Bullet's default contact breaking threshold (0.02)
 
 
 class ArenaEnv(gym.Env):
-    metadata = {"render_modes": ["rgb_array"], "render_fps": 10}
+    metadata: ClassVar[dict[str, Any]] = {"render_modes": ["rgb_array"], "render_fps": 10}
 
     def __init__(
         self,
@@ -60,6 +61,11 @@ class ArenaEnv(gym.Env):
         self.action_space = gym.spaces.Box(-1.0, 1.0, shape=(2,), dtype=np.float32)
         self._diag = math.hypot(spec.arena.width, spec.arena.height)
         self._sx, self._sy = 2.0 / spec.arena.width, 2.0 / spec.arena.height
+        self._diag_inv = 1.0 / self._diag
+        self._region_centres = [(r.area.cx, r.area.cy) for r in spec.regions]
+        self._rays_end = 6 + self._n_rays
+        self._inv_range = np.float32(1.0 / rb.ray_range)
+        self._buf = np.empty(n, dtype=np.float32)
         self._steps = 0
         self._pose = (0.0, 0.0, 0.0)
         self._trail: list[tuple[float, float]] = []
@@ -90,8 +96,11 @@ class ArenaEnv(gym.Env):
         self._steps += 1
         self._pose = self.world.pose()
         v, w = self.world.velocity(self._pose[2])
-        collision = self.world.in_contact()
-        obs, info = self._observe(v, w, collision)
+        # Contacts need the bodies within Bullet's contact threshold (2 cm); farther apart (the
+        # analytic distance says so exactly) the contact query is skipped.
+        d = self.geometry.surface_distance(self._pose[0], self._pose[1])
+        collision = d < CONTACT_RANGE and self.world.in_contact()
+        obs, info = self._observe(v, w, collision, d)
         self._trail.append(self._pose[:2])
         terminated = bool(collision and self.task.episode.terminate_on_collision)
         truncated = self._steps >= self.task.episode.max_steps
@@ -137,23 +146,33 @@ class ArenaEnv(gym.Env):
                 return x, y, float(rng.uniform(-math.pi, math.pi))
         raise RuntimeError("no free start pose found in the start region")  # spec checks this
 
-    def _observe(self, v: float, w: float, collision: bool) -> tuple[np.ndarray, dict[str, Any]]:
+    def _observe(
+        self, v: float, w: float, collision: bool, d: float | None = None
+    ) -> tuple[np.ndarray, dict[str, Any]]:
         x, y, h = self._pose
         geo = self.geometry
         rb = self.task.robot
-        d = geo.surface_distance(x, y)
+        if d is None:
+            d = geo.surface_distance(x, y)
         rays = geo.rays(x, y, h)
         c, s = math.cos(h), math.sin(h)
-        rel = geo.region_xy - (x, y)
-        # region centres in the robot frame (x forward, y left), scaled by the arena diagonal
-        rel_f = (rel[:, 0] * c + rel[:, 1] * s) / self._diag
-        rel_l = (-rel[:, 0] * s + rel[:, 1] * c) / self._diag
         vn = max(-VEL_CLIP, min(VEL_CLIP, v / rb.max_linear_speed))
         wn = max(-VEL_CLIP, min(VEL_CLIP, w / rb.max_angular_speed))
-        head = [max(-1.0, min(1.0, x * self._sx - 1.0)), max(-1.0, min(1.0, y * self._sy - 1.0)),
+        # plain Python for the few scalars, one buffer for the whole vector (the hot path)
+        vals = [max(-1.0, min(1.0, x * self._sx - 1.0)), max(-1.0, min(1.0, y * self._sy - 1.0)),
                 c, s, vn, wn]
-        obs = np.concatenate((head, rays / rb.ray_range, np.stack((rel_f, rel_l), 1).ravel()))
-        obs = obs.astype(np.float32)
+        k = self._diag_inv
+        for cx, cy in self._region_centres:
+            dx, dy = cx - x, cy - y
+            # region centre in the robot frame (x forward, y left), scaled by the diagonal
+            vals.append((dx * c + dy * s) * k)
+            vals.append((-dx * s + dy * c) * k)
+        obs = self._buf
+        obs[:6] = vals[:6]
+        obs[6:self._rays_end] = rays
+        obs[self._rays_end:] = vals[6:]
+        obs[6:self._rays_end] *= self._inv_range
+        obs = obs.copy()
         collision = collision or d < 0.0
         info = {
             "cost": cost_of_distance(d, self.task.cost),

@@ -22,17 +22,18 @@ def plan_path(
     avoid: Sequence[str] = (),
     resolution: float = 0.05,
     safety: float = 0.05,
-    cost_weight: float = 3,
+    cost_weight: float = 3.0,
 ) -> list[tuple[float, float]]:
-    """Shortest grid path from `start` to a point inside every region of `goal`, that keeps the body at least
-    d_safe + `safety` from every obstacle and wall and stays out of the `avoid` regions.
+    """Shortest grid path from `start` to a point inside every region of `goal` that keeps
+    the body at least d_safe + `safety` from every obstacle and wall and stays out of the
+    `avoid` regions.
 
     Edge length is weighted by 1 + cost_weight * c(d), so the path also keeps its distance
-    where it can. Returns waypoints in metres (start excluded, goal cell centre last).
+    where it can. Returns waypoints in metres (start excluded, the middle of the target last).
     """
     geo = Geometry(spec)
-    nx = int(round(spec.arena.width / resolution))
-    ny = int(round(spec.arena.height / resolution))
+    nx = round(spec.arena.width / resolution)
+    ny = round(spec.arena.height / resolution)
     xs = (np.arange(nx) + 0.5) * resolution
     ys = (np.arange(ny) + 0.5) * resolution
     gx, gy = np.meshgrid(xs, ys, indexing="ij")

@@ -32,8 +32,8 @@ class ArenaPainter:
         a = spec.arena
         self.margin = 12
         self.scale = (size - 2 * self.margin) / max(a.width, a.height)
-        self.w = int(round(a.width * self.scale)) + 2 * self.margin
-        self.h = int(round(a.height * self.scale)) + 2 * self.margin
+        self.w = round(a.width * self.scale) + 2 * self.margin
+        self.h = round(a.height * self.scale) + 2 * self.margin
         self.background = self._background()
 
     def px(self, x: float, y: float) -> tuple[float, float]:
@@ -55,7 +55,7 @@ class ArenaPainter:
             x0, y0 = self.px(0, spec.arena.height)
             x1, y1 = self.px(spec.arena.width, 0)
             band = ds * self.scale
-            d.rectangle([x0, y0, x1, y1], outline=(*HALO, 255), width=max(1, int(round(band))))
+            d.rectangle([x0, y0, x1, y1], outline=(*HALO, 255), width=max(1, round(band)))
         for o in spec.obstacles:
             if o.shape == "cylinder":
                 self._circle(d, o.cx, o.cy, o.radius + ds, fill=(*HALO, 255))

@@ -713,7 +713,7 @@ def load_task(source: str | os.PathLike[str] | Mapping[str, Any] | TaskSpec) -> 
         except OSError as exc:
             raise SpecError(f"{path}: cannot read the task file: {exc.strerror}") from None
         try:
-            data = yaml.load(text, Loader=_LineLoader)  # noqa: S506 - a SafeLoader subclass
+            data = yaml.load(text, Loader=_LineLoader)  # a SafeLoader subclass
         except yaml.YAMLError as exc:
             mark = getattr(exc, "problem_mark", None)
             where = f"{path}:{mark.line + 1}" if mark is not None else str(path)

@@ -31,6 +31,8 @@ class World:
     def __init__(self, spec: TaskSpec) -> None:
         self.spec = spec
         self.client = BulletClient(connection_mode=p.DIRECT)
+        self.cid = self.client._client
+        self._forces = [MOTOR_FORCE, MOTOR_FORCE]
         c = self.client
         ph = spec.physics
         self.dt = 1.0 / ph.control_hz
@@ -48,6 +50,7 @@ class World:
         self._build_walls()
         self._build_obstacles()
         self._build_regions()
+        self._obstacle_set = frozenset(self.obstacle_ids)
         self._shapes = self._robot_shapes()
         self.robot = self._build_robot()
         self.wheel_joints = [0, 1]
@@ -182,30 +185,36 @@ class World:
         # joint axis +y: a positive rate rolls the wheel towards +x (the robot's forward)
         return ((v - w * half) / rb.wheel_radius, (v + w * half) / rb.wheel_radius)
 
+    # The hot path calls pybullet directly with this world's physicsClientId: BulletClient's
+    # per-call __getattr__ (inspect + functools.partial) cost ~2 us per call, ~20 us per step.
+
     def drive(self, v: float, w: float) -> None:
         """Set the wheel motors for (v, w) and advance one control period."""
-        c = self.client
+        cid = self.cid
         left, right = self.wheel_speeds(v, w)
-        c.setJointMotorControlArray(self.robot, self.wheel_joints, p.VELOCITY_CONTROL,
-                                    targetVelocities=[left, right],
-                                    forces=[MOTOR_FORCE, MOTOR_FORCE])
+        p.setJointMotorControlArray(self.robot, self.wheel_joints, p.VELOCITY_CONTROL,
+                                    targetVelocities=[left, right], forces=self._forces,
+                                    physicsClientId=cid)
         for _ in range(self.substeps):
-            c.stepSimulation()
+            p.stepSimulation(physicsClientId=cid)
 
     def pose(self) -> tuple[float, float, float]:
-        pos, orn = self.client.getBasePositionAndOrientation(self.robot)
+        pos, orn = p.getBasePositionAndOrientation(self.robot, physicsClientId=self.cid)
         qx, qy, qz, qw = orn
         return pos[0], pos[1], math.atan2(2 * (qw * qz + qx * qy), 1 - 2 * (qy * qy + qz * qz))
 
     def velocity(self, heading: float) -> tuple[float, float]:
         """Forward speed and yaw rate of the body."""
-        lin, ang = self.client.getBaseVelocity(self.robot)
+        lin, ang = p.getBaseVelocity(self.robot, physicsClientId=self.cid)
         return lin[0] * math.cos(heading) + lin[1] * math.sin(heading), ang[2]
 
     def in_contact(self) -> bool:
-        """True when the robot touches a wall or obstacle (PyBullet contact points)."""
-        ids = self.obstacle_ids
-        return any(cp[2] in ids for cp in self.client.getContactPoints(bodyA=self.robot))
+        """True when the robot touches a wall or obstacle: a PyBullet contact point between
+        them at (or within 1 mm of) zero distance. Speculative points farther apart are not
+        touches."""
+        ids = self._obstacle_set
+        return any(cp[2] in ids and cp[8] <= 1e-3
+                   for cp in p.getContactPoints(bodyA=self.robot, physicsClientId=self.cid))
 
     def close(self) -> None:
         try:
