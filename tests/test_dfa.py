@@ -8,10 +8,13 @@ from pathlib import Path
 
 import networkx as nx
 import pytest
+from hypothesis import given, settings
 from oracle import random_lasso, read_formulas, satisfies, weak_accepts
+from strategies import formulas, lassos
 
 from ltl2rm import DFA, NotObligationError, Status, parse, to_dfa
 from ltl2rm.automata import labels_of
+from ltl2rm.semantics import holds
 
 DATA = Path(__file__).parent / "data"
 PATTERNS = read_formulas(DATA / "dac_patterns.ltl") + read_formulas(DATA / "p_patterns.ltl")
@@ -257,3 +260,20 @@ def test_random_formulas_weak_acceptance_and_uniform_sccs():
             prefix, loop = random_lasso(rng, ["a", "b", "c"])
             assert weak_accepts(dfa, prefix, loop) is satisfies(f, prefix, loop), (f, prefix, loop)
     assert checked > 100
+
+
+@settings(max_examples=200, deadline=None)
+@given(formulas(("a", "b", "door open"), max_leaves=10), lassos(("a", "b", "door open")))
+def test_semantics_holds_agrees_with_the_oracle(f, word):
+    """ltl2rm.semantics colours the SCCs above; its fixpoints must match the oracle's walks."""
+    prefix, loop = word
+    assert holds(f, prefix, loop) is satisfies(f, prefix, loop)
+
+
+def test_semantics_by_hand():
+    assert holds("G F a", [], [{"a"}, set()])
+    assert not holds("F G a", [], [{"a"}, set()])
+    assert holds("!a U b", [set(), set()], [{"b"}])
+    assert not holds("a U b", [{"a"}, set()], [{"b"}])
+    with pytest.raises(ValueError, match="loop"):
+        holds("a", [], [])
