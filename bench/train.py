@@ -1,0 +1,138 @@
+"""Benchmark of the learner (issue 4): FSPO_M and PPO-Lagrangian on tasks/case2.yaml.
+
+For each algorithm and seed it runs `fspo train` as a subprocess and reports: env steps/s end to
+end (all env steps, baseline included, over wall time), wall time, env steps until the moving
+completion rate (over `--window` episodes) first reaches 90%, final safety and completion rates
+(last 2000 training episodes, as the paper), and peak memory (RSS of the process tree, sampled).
+
+Targets on the 2-core machine: >= 1,500 env steps/s with 2 env workers; FSPO_M final safety
+>= 95% and completion >= 95% in each of 3 seeds within 1M env steps and 30 minutes per seed
+(baseline included); peak memory < 3 GB. The full protocol takes hours:
+
+    .venv/bin/python bench/train.py                       # 2 algos x 3 seeds, 1M steps each
+    .venv/bin/python bench/train.py --algos fspo_m --seeds 0 --steps 300000 --baseline-steps 300000
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def tree_rss(pid: int) -> int:
+    """Resident memory in bytes of `pid` and all its descendants (from /proc)."""
+    children: dict[int, list[int]] = {}
+    rss: dict[int, int] = {}
+    page = os.sysconf("SC_PAGE_SIZE")
+    for d in Path("/proc").iterdir():
+        if not d.name.isdigit():
+            continue
+        try:
+            stat = (d / "stat").read_text()
+            ppid = int(stat.rsplit(")", 1)[1].split()[1])
+            pages = int((d / "statm").read_text().split()[1])
+        except (OSError, ValueError, IndexError):
+            continue
+        children.setdefault(ppid, []).append(int(d.name))
+        rss[int(d.name)] = pages * page
+    total, todo = 0, [pid]
+    while todo:
+        p = todo.pop()
+        total += rss.get(p, 0)
+        todo.extend(children.get(p, []))
+    return total
+
+
+def read_rows(path: Path) -> list[dict[str, str]]:
+    if not path.exists():
+        return []
+    with open(path, newline="") as fh:
+        return list(csv.DictReader(fh))
+
+
+def steps_to_rate(episodes: list[dict[str, str]], key: str, rate: float, window: int,
+                  offset: int) -> int | None:
+    vals = [float(r[key]) for r in episodes]
+    for i in range(window, len(vals) + 1):
+        if sum(vals[i - window:i]) / window >= rate:
+            return offset + int(float(episodes[i - 1]["global_step"]))
+    return None
+
+
+def run_one(task: str, algo: str, seed: int, steps: int, baseline_steps: int, envs: int,
+            out: Path, window: int) -> dict:
+    cfg = out.with_suffix(".yaml")
+    cfg.parent.mkdir(parents=True, exist_ok=True)
+    cfg.write_text(f"baseline_steps: {baseline_steps}\n")
+    cmd = [sys.executable, "-m", "cli.main", "train", task, "--algo", algo, "--seed", str(seed),
+           "--steps", str(steps), "--envs", str(envs), "--out", str(out), "--config", str(cfg)]
+    t0 = time.perf_counter()
+    log = open(out.with_suffix(".log"), "w")  # closed below
+    proc = subprocess.Popen(cmd, cwd=ROOT, stdout=log, stderr=subprocess.STDOUT)
+    peak = 0
+    while proc.poll() is None:
+        peak = max(peak, tree_rss(proc.pid))
+        time.sleep(0.5)
+    wall = time.perf_counter() - t0
+    log.close()
+    if proc.returncode != 0:
+        return {"algo": algo, "seed": seed, "error": f"exit {proc.returncode}, see {log.name}"}
+    base = read_rows(out / "baseline" / "episodes.csv")
+    main = read_rows(out / "episodes.csv")
+    base_steps = baseline_steps if (out / "baseline").exists() else 0
+    total_steps = base_steps + steps
+    last = main[-2000:]
+    ups = read_rows(out / "updates.csv")
+    main_time = float(ups[-1]["time"]) if ups else float("nan")
+    return {
+        "algo": algo, "seed": seed, "env_steps": total_steps, "wall_s": round(wall, 1),
+        "sps_end_to_end": round(total_steps / wall, 1),
+        "sps_main_phase": round(steps / main_time, 1) if ups else None,
+        "steps_to_90pct_completion": steps_to_rate(main, "success", 0.9, window, base_steps),
+        "final_safety_rate": sum(float(r["safe"]) for r in last) / max(len(last), 1),
+        "final_completion_rate": sum(float(r["success"]) for r in last) / max(len(last), 1),
+        "training_safety_rate": sum(float(r["safe"]) for r in main) / max(len(main), 1),
+        "baseline_completion_rate_last": (
+            sum(float(r["success"]) for r in base[-500:]) / max(len(base[-500:]), 1)
+            if base else None),
+        "peak_rss_mb": round(peak / 2**20, 1),
+    }
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--task", default="tasks/case2.yaml")
+    ap.add_argument("--algos", nargs="+", default=["fspo_m", "ppo_lag"])
+    ap.add_argument("--seeds", nargs="+", type=int, default=[0, 1, 2])
+    ap.add_argument("--steps", type=int, default=700_000, help="main-phase env steps")
+    ap.add_argument("--baseline-steps", type=int, default=300_000,
+                    help="baseline env steps (FSPO only; counted in the 1M budget)")
+    ap.add_argument("--envs", type=int, default=2)
+    ap.add_argument("--window", type=int, default=100, help="episodes of the moving rates")
+    ap.add_argument("--out", default="runs/bench")
+    ap.add_argument("--json", default=None, help="write the results here as JSON")
+    args = ap.parse_args()
+    results = []
+    for algo in args.algos:
+        for seed in args.seeds:
+            out = Path(args.out) / f"{Path(args.task).stem}-{algo}-{seed}-{time.strftime('%H%M%S')}"
+            steps = args.steps if algo in ("fspo_m", "fspo_n") else args.steps + args.baseline_steps
+            r = run_one(args.task, algo, seed, steps, args.baseline_steps, args.envs, out,
+                        args.window)
+            results.append(r)
+            print(json.dumps(r), flush=True)
+    if args.json:
+        Path(args.json).write_text(json.dumps(results, indent=2))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
