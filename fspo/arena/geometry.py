@@ -116,23 +116,26 @@ class Geometry:
         """
         ch, sh = math.cos(heading), math.sin(heading)
         u = self._fan @ np.array(((ch, sh), (-sh, ch)))  # (N, 2) ray directions
-        t = self._far
+        minimum = np.minimum.reduce
+        t = self._far.copy()
         if self._n_seg:
             # o + t u = p + s e  =>  t = (q x e) / (u x e), s = (q x u) / (u x e), q = p - o
             den = u @ self._eperp
-            tnum = self._c0 - x * self._ey + y * self._ex
-            snum = u @ (self._q0 + np.array(((y,), (-x,))))
-            with np.errstate(divide="ignore", invalid="ignore"):
-                ts = tnum / den
-                ss = snum / den
-            t = np.where((ts > 0) & (ss >= 0) & (ss <= 1), ts, _BIG).min(1)
+            with np.errstate(divide="ignore", invalid="ignore"):  # rays parallel to a side
+                ts = (self._c0 - x * self._ey + y * self._ex) / den
+                ss = (u @ (self._q0 + np.array(((y,), (-x,))))) / den
+            t = minimum(ts, axis=1, where=(ts > 0) & (np.abs(ss - 0.5) <= 0.5), initial=_BIG)
         if self._n_cyl:
             o = self._cxy - np.array(((x,), (y,)))  # (2, M) centres relative to the robot
             b = u @ o
             disc = b * b - ((o * o).sum(0) - self.c_r2)
-            tc = np.where((disc >= 0) & (b > 0), b - np.sqrt(np.abs(disc)), _BIG).min(1)
-            t = np.minimum(t, tc)
-        return np.clip(t - self.radius, 0.0, self.ray_range)
+            tc = minimum(b - np.sqrt(np.abs(disc)), axis=1, where=(disc >= 0) & (b > 0),
+                         initial=_BIG)
+            np.minimum(t, tc, out=t)
+        t -= self.radius
+        np.maximum(t, 0.0, out=t)
+        np.minimum(t, self.ray_range, out=t)
+        return t
 
     # -- labels -----------------------------------------------------------------------------
 

@@ -115,6 +115,8 @@ class RewardMachineWrapper(gym.Wrapper):
         self._targets = progress_targets(rm, letters)
         self._q = rm.initial
         self._phi = 0.0
+        # labels -> (rm.step(q, labels) for each q): the arena yields few distinct label sets
+        self._steps: dict[frozenset[str], tuple[tuple[int, float, bool, bool], ...]] = {}
 
     def potential(self, q: int, position: tuple[float, ...] | None, terminal: bool) -> float:
         if self.shaping == "none" or terminal:
@@ -141,7 +143,12 @@ class RewardMachineWrapper(gym.Wrapper):
 
     def step(self, action: Any) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
         obs, _, terminated, truncated, info = self.env.step(action)
-        q, r, done, violated = self.rm.step(self._q, info["labels"])
+        labels = info["labels"]
+        row = self._steps.get(labels)
+        if row is None:  # first time these labels occur: rm.step for every state, cached
+            row = self._steps[labels] = tuple(
+                self.rm.step(q, labels) for q in range(self.rm.num_states))
+        q, r, done, violated = row[self._q]
         self._q = q
         terminated = bool(terminated or done or violated)
         phi = self.potential(q, info.get("position"), terminal=terminated)
