@@ -237,3 +237,10 @@ def test_rays_and_distance_agree_with_sphere_tracing() -> None:
                 t += step
             expected = min(max(t - 0.15, 0.0), spec.robot.ray_range)
             assert rays[k] == pytest.approx(expected, abs=1e-6)
+
+
+def test_make_accepts_a_loaded_taskspec() -> None:
+    spec = load_task(CASE2)
+    env = gym.make("fspo/Arena-v0", task=spec)
+    assert env.unwrapped.task is spec
+    env.close()

@@ -72,7 +72,7 @@ def test_cli_rollout_gif(tmp_path: Path) -> None:
 def test_cli_planner_rollout(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     out = tmp_path / "plan.gif"
     assert main(["render", str(ROOT / "tasks" / "case1.yaml"), "--rollout", "300",
-                 "--policy", "planner", "-o", str(out)]) == 0
+                 "--policy", "planner", "--size", "120", "-o", str(out)]) == 0
     assert "success True" in capsys.readouterr().out
 
 
@@ -86,3 +86,13 @@ def test_cli_bad_task_exits_2(tmp_path: Path, capsys: pytest.CaptureFixture[str]
 
 def test_cli_rollout_needs_gif(tmp_path: Path) -> None:
     assert main(["render", str(CASE2), "--rollout", "3", "-o", str(tmp_path / "x.png")]) == 2
+
+
+def test_check_env_with_render() -> None:
+    from gymnasium.utils.env_checker import check_env
+
+    from fspo.arena.env import ArenaEnv
+
+    env = ArenaEnv(load_task(CASE2), render_mode="rgb_array", render_size=200)
+    check_env(env)  # includes the render check
+    env.close()
