@@ -12,10 +12,12 @@ The translation of Gastin & Oddoux (CAV 2001, "Fast LTL to Buchi automata transl
    where (x) unions one target of each side. Only subset-minimal targets are kept: fewer
    obligations accept more, and a smaller target loops on a U-state only if a larger one does.
 2. The generalized Buchi automaton (TGBA) has sets of alternating states as states; a transition
-   from S chooses one target per member and goes to their union. There is one acceptance mark per
-   U-subformula u: a transition carries u's mark unless u is in S and u's chosen move loops on u
-   (a branch that stays in `a U b` forever never fulfils b). Dominated choices (larger target and
-   fewer marks) are dropped, and states with an empty language are pruned.
+   from S chooses one target per member and goes to their union S'. There is one acceptance mark
+   per U-subformula u: a transition on letter s carries u's mark iff u is not in S' or u has a
+   move on s that does not loop on u and whose target lies inside S' (G&O's T_u: a branch that
+   stays in `a U b` forever never fulfils b). Marks depend only on (s, S'), so states with the
+   same moves merge. Dominated choices (larger target, fewer marks) are dropped, and states with
+   an empty language are pruned.
 3. Degeneralisation by the counter construction: states (S, i), i = number of marks seen in order
    since the last accepting visit; level k (all marks seen) is accepting. The counter restarts
    at 0 on transitions between SCCs and inside SCCs that cannot accept.
@@ -246,24 +248,28 @@ def build_tgba(core: Core, root: int) -> TGBA:
     u_nodes = [n for n in closure if core.kind[n] == K_U]
     mark_of = {u: i for i, u in enumerate(u_nodes)}
     all_marks = (1 << len(u_nodes)) - 1
-    is_u = {n: core.kind[n] == K_U for n in closure}
+    u_mask = sum(1 << u for u in u_nodes)
+
+    def marks(target: int, letter: int) -> int:
+        """Gastin & Oddoux's acceptance: u's mark unless u is in the target and every move of u
+        on this letter that fits in the target loops on u."""
+        out = all_marks
+        for u in bits(target & u_mask):
+            me = 1 << u
+            if not any(not tq & me and not tq & ~target for tq in alt.delta(u, letter)):
+                out &= ~(1 << mark_of[u])
+        return out
 
     def step(mask: int, letter: int) -> list[tuple[int, int]]:
-        options = [(0, all_marks)]
+        # Targets are not pruned before their marks are known: a larger target can carry more
+        # marks (a non-looping move of u may need the extra states), so it is not dominated.
+        targets = {0}
         for q in bits(mask):
             moves = alt.delta(q, letter)
             if not moves:
                 return []
-            me = 1 << q
-            clear = ~(1 << mark_of[q]) if is_u[q] else -1
-            options = _dominated_free(
-                [
-                    (t | tq, m & clear if tq & me else m)
-                    for t, m in options
-                    for tq in moves
-                ]
-            )
-        return options
+            targets = {t | tq for t in targets for tq in moves}
+        return _dominated_free([(t, marks(t, letter)) for t in targets])
 
     init_dnf = alt.dnf(root)
     masks: list[int] = []
@@ -289,9 +295,7 @@ def build_tgba(core: Core, root: int) -> TGBA:
         row = []
         for letter in letters:
             if mask == -1:
-                opts = _dominated_free(
-                    [(t, all_marks) for c in init_dnf for t, _ in step(c, letter)]
-                )
+                opts = _dominated_free([o for c in init_dnf for o in step(c, letter)])
             else:
                 opts = step(mask, letter)
             row.append([(state(t), m) for t, m in opts])

@@ -295,7 +295,9 @@ def semi_determinize_tgba(tgba: TGBA, text: str = "") -> LDBA:
                     if tgba.num_marks == 0 or m >> i & 1:
                         post_mark[i][s][letter] |= 1 << t
     # states of accepting SCCs: a cycle inside (an entry in scc_marks) carrying every mark
-    in_good = _mask(s for s in range(n) if scc_marks.get(scc_of[s], -1) & all_marks == all_marks)
+    in_good = _mask(
+        s for s in range(n) if scc_of[s] in scc_marks and scc_marks[scc_of[s]] == all_marks
+    )
 
     def post(states: int, letter: int, table: list[list[int]]) -> int:
         out = 0

@@ -48,6 +48,23 @@ def test_g_f_a_is_deterministic_and_accepts_exactly_infinitely_many_a():
     assert not ldba_accepts(ldba, (A, A, A), (NONE,))
 
 
+@pytest.mark.parametrize(
+    ("text", "states"),
+    [
+        # one TGBA state with F a's mark on the a-loop, degeneralised: levels 0 and 1
+        ("G F a", 2),
+        # one TGBA state with two marks: levels 0, 1, 2
+        ("G F a & G F b", 3),
+        # waiting for b after an a, or not: at most one more state than Spot's two
+        ("G(a -> F b)", 3),
+    ],
+)
+def test_recurrence_formulas_are_small_deterministic_automata(text, states):
+    ldba = to_ldba(text)
+    assert ldba.is_deterministic
+    assert len(ldba.states) == states
+
+
 def test_f_g_a_needs_the_breakpoint_construction():
     # F G a has no deterministic Buchi automaton, so an epsilon-move must exist.
     ldba = to_ldba("F G a")
