@@ -88,10 +88,14 @@ def _policy(name, env, spec, info):
         print("error: --policy needs fspo.evaluate.load_policy, which is not available",
               file=sys.stderr)
         return None
+    import torch
+
+    torch.set_num_threads(1)  # a 2-core machine shared with the env
     try:
         policy = load_policy(name)
+        policy(env.observation_space.sample())  # fails here if trained on another layout
     except (OSError, ValueError, RuntimeError) as exc:
-        print(f"error: cannot load policy {name}: {exc}", file=sys.stderr)
+        print(f"error: cannot use policy {name} on this task: {exc}", file=sys.stderr)
         return None
     return lambda obs, info: policy(obs)
 
