@@ -117,6 +117,15 @@ def test_unused_region_warns(tmp_path: Path) -> None:
     assert spec.warnings and "never uses" in spec.warnings[0]
 
 
+def test_unreachable_region_warns(tmp_path: Path) -> None:
+    # region b inside cylinder c1 (radius 0.3 at (2, 2)): no point of it clears the robot
+    text = BASE.replace("center: [3.0, 3.0], radius: 0.3", "center: [2.0, 2.0], radius: 0.2")
+    p = write(tmp_path, text)
+    with pytest.warns(SpecWarning, match="cannot enter this region") as rec:
+        load_task(p)
+    assert any(str(w.message).startswith(f"{p}:{line_of(text, '  b:')}: regions.b") for w in rec)
+
+
 def test_obstacle_outside_arena(tmp_path: Path) -> None:
     text = BASE.replace("center: [3.0, 1.0], size", "center: [3.9, 1.0], size")
     expect_error(tmp_path, text, "name: k1", "obstacle 'k1'", "outside the arena")

@@ -655,6 +655,11 @@ def _check_layout(
                            f"lies (partly) outside the arena [0, {arena.width}] x "
                            f"[0, {arena.height}]; move it inside")
     obs = tuple(obstacles)
+    for r in regions:
+        if not any(clearance(obs, arena, *pt) >= robot.radius for pt in _area_points(r.area)):
+            ctx.warn(region_lines[r.name], f"regions.{r.name}",
+                     "the robot's centre cannot enter this region without overlapping an "
+                     "obstacle or wall, so its atom never holds; move or enlarge it")
     if robot.start is not None:
         p = robot.start
         d = clearance(obs, arena, p.x, p.y)
