@@ -460,7 +460,7 @@ def nba_of(formula: Formula, negate: bool = False) -> NBA:
     return reduce_nba(degeneralize(tgba_of(formula, negate)))
 
 
-def _bisimulation(n: int, initial_block: list[int], signature) -> list[int]:
+def bisimulation(n: int, initial_block: list[int], signature) -> list[int]:
     """Coarsest stable refinement of `initial_block`; `signature(q, block)` sees successors."""
     block, count = initial_block, len(set(initial_block))
     while True:
@@ -489,7 +489,7 @@ def reduce_tgba(tgba: TGBA) -> TGBA:
     def sig(q: int, block: list[int]) -> tuple[frozenset[tuple[int, int]], ...]:
         return tuple(frozenset((block[t], m) for t, m in row) for row in tgba.succ[q])
 
-    block = _bisimulation(n, [0] * n, sig)
+    block = bisimulation(n, [0] * n, sig)
     if len(set(block)) == n:
         return tgba
     reps = _quotient_order(
@@ -517,7 +517,7 @@ def reduce_nba(nba: NBA) -> NBA:
     def sig(q: int, block: list[int]) -> tuple[frozenset[int], ...]:
         return tuple(frozenset(block[t] for t in ts) for ts in nba.succ[q])
 
-    block = _bisimulation(n, [int(q in nba.accepting) for q in range(n)], sig)
+    block = bisimulation(n, [int(q in nba.accepting) for q in range(n)], sig)
     if len(set(block)) == n:
         return nba
     reps = _quotient_order(n, block, nba.initial, lambda q: [t for ts in nba.succ[q] for t in ts])

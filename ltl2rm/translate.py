@@ -53,7 +53,16 @@ from ltl2rm.ast import Formula
 from ltl2rm.automata import DFA, LDBA, Edge, NotObligationError, Status
 from ltl2rm.core import as_formula, bits, to_text
 from ltl2rm.dfa import to_dfa
-from ltl2rm.nba import NBA, TGBA, live_states, nba_of, sccs, tgba_of, unique_names
+from ltl2rm.nba import (
+    NBA,
+    TGBA,
+    bisimulation,
+    live_states,
+    nba_of,
+    sccs,
+    tgba_of,
+    unique_names,
+)
 
 
 def to_ldba(formula: Formula | str) -> LDBA:
@@ -220,18 +229,38 @@ def _assemble(
 
     live = live_states(total, graph, good)
     live[0] = True
+    # Merge bisimilar states (same component and acceptance, equivalent successors on every
+    # letter and epsilon): the language stays, and both components stay deterministic.
     keep = [s for s in range(total) if live[s]]
-    renum = {old: new for new, old in enumerate(keep)}
-    delta = tuple(tuple(renum[t] if t >= 0 and live[t] else -1 for t in rows[s]) for s in keep)
-    names = [sub_names[s] if s < m else acc_names[s - m] for s in keep]
+
+    def sig(q: int, block: list[int]) -> tuple[object, ...]:
+        s = keep[q]
+        row = tuple(block[pos[t]] if t >= 0 and live[t] else -1 for t in rows[s])
+        return row, frozenset(block[pos[p]] for p in eps[s] if live[p])
+
+    pos = {s: q for q, s in enumerate(keep)}
+    start = [int(s in accepting) + 2 * (s >= m) for s in keep]
+    block = bisimulation(len(keep), start, sig)
+    first: dict[int, int] = {}
+    for q, b in enumerate(block):
+        first.setdefault(b, q)
+    reps = sorted(first.values())  # the initial state (q = 0) stays first
+    new_of = {block[q]: i for i, q in enumerate(reps)}
+
+    def target(t: int) -> int:
+        return new_of[block[pos[t]]] if t >= 0 and live[t] else -1
+
+    delta = tuple(tuple(target(t) for t in rows[keep[q]]) for q in reps)
+    epsilon = sorted({(i, target(p)) for i, q in enumerate(reps) for p in eps[keep[q]] if live[p]})
+    names = [sub_names[s] if s < m else acc_names[s - m] for s in (keep[q] for q in reps)]
     return LDBA(
         atoms=atoms,
         states=unique_names(names),
         initial=0,
         edges=_edges(tuple(tuple(() if t < 0 else (t,) for t in row) for row in delta)),
-        epsilon=tuple((renum[s], renum[p]) for s in keep if s < m for p in eps[s] if live[p]),
-        accepting=frozenset(renum[s] for s in accepting if live[s]),
-        accepting_component=frozenset(renum[s] for s in keep if s >= m),
+        epsilon=tuple(epsilon),
+        accepting=frozenset(i for i, q in enumerate(reps) if keep[q] in accepting),
+        accepting_component=frozenset(i for i, q in enumerate(reps) if keep[q] >= m),
         formula=text,
     )
 
