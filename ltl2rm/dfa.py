@@ -8,7 +8,9 @@ Construction (issue 2, B.5):
    `prog(X a) = a`, `prog(a U b) = prog(b) | (prog(a) & a U b)`,
    `prog(a R b) = prog(b) & (prog(a) | a R b)`; `&`, `|` distribute. These are exactly the
    transitions of the alternating automaton of `ltl2rm.nba`, so the progression automaton is its
-   deterministic (subset-of-clauses) unfolding, finite because the closure is.
+   deterministic (subset-of-clauses) unfolding, finite because the closure is. Clauses and
+   conjuncts that another one implies syntactically (Somenzi & Bloem's rules, `Core.implies`)
+   are dropped: fewer, shorter residuals with the same languages.
 2. *Colouring.* Every state's language is its residual's, so all cycles of one strongly connected
    component (SCC) are accepting or all rejecting whenever the formula has a weak deterministic
    automaton at all (cycles of one SCC map into one SCC of the minimal one). One lasso through
@@ -18,7 +20,9 @@ Construction (issue 2, B.5):
    SCC gets the least number >= its successors' colours whose parity says accepting (even) or
    rejecting (odd), a transient state the maximum of its successors' colours), then Moore
    partition refinement starts from the colour partition. The result has one state per
-   language (tests/test_dfa.py checks this by a product construction).
+   language (tests/test_dfa.py checks this by a product construction). A block can hold a
+   transient state and states of an SCC, so the quotient's acceptance comes from the colour's
+   parity (even = accepting), never from one representative.
 4. *Verification.* The automaton must accept exactly the models: its product with the Buchi
    automaton of the negation, restricted to accepting SCCs, and the product of its rejecting
    SCCs with the Buchi automaton of the formula must both be empty. Otherwise the formula is
@@ -83,8 +87,7 @@ def _build(f: Formula) -> DFA:
             clause_memo[key] = got
         return got
 
-    # Redundant clauses and conjuncts go (syntactic implication, `Core.reduce_dnf`): fewer,
-    # shorter residuals; the languages stay the same, so steps 2-4 are unaffected.
+    # Redundant clauses and conjuncts go (`Core.reduce_dnf`); see step 1 of the docstring.
     residuals: list[Residual] = [tuple(sorted(core.reduce_dnf(list(alt.dnf(root)))))]
     index = {residuals[0]: 0}
     delta: list[list[int]] = []
