@@ -54,7 +54,9 @@ class TrainConfig:
     beta: float = 1.0  # eq. 12 trust coefficient beta_k
     eta: float = 1.0  # eq. 17 trust coefficient eta_k
     h_d: float = 5.0  # divergence limit h^D (discounted episode sum of D)
-    h_c: float = 10.0  # cost limit h^C (discounted episode sum of cost)
+    # cost limit h^C on the discounted episode cost J^C; None = the task's `cost.limit`
+    # (an undiscounted bound, so the discounted J^C under it is never stricter), else 25
+    h_c: float | None = None
     # Multipliers (eqs. 18-21). The algo suffix picks the rule: _m manual, _n learned.
     nu_init: float = 1.0
     mu_init: float = 1.0
@@ -122,6 +124,8 @@ def validate(cfg: TrainConfig) -> list[str]:
             f"num_steps * num_envs = {cfg.batch_size} is not divisible by "
             f"num_minibatches = {cfg.num_minibatches}"
         )
+    if cfg.h_c is not None and cfg.h_c < 0:
+        p.append(f"h_c must be >= 0, got {cfg.h_c}")
     for name in ("nu_init", "mu_init", "lambda_init"):
         if getattr(cfg, name) < 0:
             p.append(f"{name} must be >= 0 (a multiplier), got {getattr(cfg, name)}")
@@ -131,7 +135,16 @@ def validate(cfg: TrainConfig) -> list[str]:
 _FIELDS = {f.name: f for f in fields(TrainConfig)}
 
 
+_OPTIONAL_FLOATS = ("h_c",)
+
+
 def _coerce(name: str, value: Any) -> Any:
+    if name in _OPTIONAL_FLOATS:
+        if value is None:
+            return None
+        if isinstance(value, bool) or not isinstance(value, int | float):
+            raise TypeError("expected a number or null")
+        return float(value)
     default = getattr(TrainConfig(), name)
     if isinstance(default, bool):
         if not isinstance(value, bool):
@@ -195,3 +208,18 @@ def load_config(path: str | Path, base: TrainConfig | None = None) -> TrainConfi
         raise ConfigError(f"{path}: a training config must be a mapping of keys to values")
     lines = {k.value: k.start_mark.line + 1 for k, _ in node.value}
     return config_from_mapping(data, str(path), lines, base)
+
+
+DEFAULT_COST_LIMIT = 25.0
+
+
+def resolve_cost_limit(cfg: TrainConfig) -> TrainConfig:
+    """Fill h_c from the task's `cost.limit` when unset (recorded in the run's config.yaml)."""
+    if cfg.h_c is not None:
+        return cfg
+    limit = DEFAULT_COST_LIMIT
+    if cfg.task:
+        from fspo.arena.spec import load_task  # no torch, no pybullet
+
+        limit = float(load_task(cfg.task).cost.limit)
+    return cfg.replace(h_c=limit)

@@ -34,7 +34,7 @@ import torch
 
 from fspo import losses
 from fspo.buffer import Batch, ReturnScale, Rollout
-from fspo.config import TrainConfig
+from fspo.config import TrainConfig, resolve_cost_limit
 from fspo.multipliers import Multiplier, MultiplierSpec
 from fspo.networks import Critics, Policy, gaussian_entropy, gaussian_kl, gaussian_log_prob
 from fspo.runs import (
@@ -192,6 +192,7 @@ class Trainer:
         baseline_source: str = "",
     ) -> None:
         torch.set_num_threads(1)
+        cfg = resolve_cost_limit(cfg)
         self.cfg, self.run_dir, self.log = cfg, Path(run_dir), log
         self.vector = vector
         self.baseline_source = baseline_source
@@ -673,6 +674,7 @@ def train(
 ) -> Path:
     """`fspo train`: train pi_B first when FSPO needs one and none is given, then the main run."""
     run_dir = Path(run_dir)
+    cfg = resolve_cost_limit(cfg)
     baseline = init = None
     source = ""
     if cfg.uses_baseline:
