@@ -20,7 +20,8 @@ The translation of Gastin & Oddoux (CAV 2001, "Fast LTL to Buchi automata transl
    an empty language are pruned.
 3. Degeneralisation by the counter construction: states (S, i), i = number of marks seen in order
    since the last accepting visit; level k (all marks seen) is accepting. The counter restarts
-   at 0 on transitions between SCCs and inside SCCs that cannot accept.
+   at 0 on transitions between SCCs and stays 0 inside SCCs that cannot accept (an accepting
+   run ends in one accepting SCC, so only the levels inside it matter).
 4. Both automata are reduced by merging bisimilar states (same acceptance, equivalent
    successors letter by letter), which keeps their languages.
 
@@ -351,7 +352,7 @@ def degeneralize(tgba: TGBA) -> NBA:
         acc = frozenset(range(len(succ)))
         return _trim(NBA(atoms=tgba.atoms, names=tgba.names, initial=0, succ=succ, accepting=acc))
     # Levels only matter inside accepting SCCs, where an accepting run ends: a transition into
-    # another SCC, or within one that cannot accept, restarts at level 0 (fewer states).
+    # another SCC restarts the count, and SCCs that cannot accept keep level 0 (fewer states).
     n = len(tgba.names)
     graph = [sorted({t for row in tgba.succ[s] for t, _ in row}) for s in range(n)]
     scc_id = [0] * n
@@ -377,12 +378,12 @@ def degeneralize(tgba: TGBA) -> NBA:
         for letter in letters:
             targets = []
             for t, m in tgba.succ[s][letter]:
-                j = start
-                if scc_id[t] != scc_id[s] or not good_scc[scc_id[t]]:
-                    j = 0
-                else:
+                j = start if scc_id[t] == scc_id[s] else 0
+                if good_scc[scc_id[t]]:
                     while j < k and m >> j & 1:
                         j += 1
+                else:
+                    j = 0
                 key = (t, j)
                 if key not in index:
                     index[key] = len(pairs)

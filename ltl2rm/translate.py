@@ -29,7 +29,9 @@ The pipeline (issue 2):
    Jumping only at accepting NBA states therefore suffices. An accepting run also ends in one
    SCC of the NBA, so the accepting component follows only the runs that stay in the SCC of
    the state jumped to (delta restricted to that SCC), as Seminator does; the same argument
-   applies inside the SCC, and the breakpoint sets stay small.
+   applies inside the SCC, and the breakpoint sets stay small. Where the NBA is already
+   deterministic inside that SCC, the jump goes to a plain copy of the state instead (named
+   like the NBA state, accepting iff it is), since the SCC's only run needs no breakpoint.
 
 The same breakpoint idea also runs on the generalized automaton directly
 (`semi_determinize_tgba`, as Seminator does for transition-based generalized Buchi automata):
@@ -169,34 +171,59 @@ def semi_determinize(nba: NBA, text: str = "") -> LDBA:
             pairs.append(p)
         return pair_index[p]
 
-    jumps = [[pair((1 << q, 0)) for q in bits(s & final)] for s in subsets]
+    # An SCC in which the NBA is already deterministic needs no breakpoint: the jump goes to a
+    # copy of the state (pair (q, COPY)) that follows the SCC's only run (as Seminator does).
+    det = [True] * len(cyclic)
+    for q in range(n):
+        if any(m & (m - 1) for m in succ_in[q]):
+            det[scc_of[q]] = False
+
+    def jump(q: int) -> int:
+        return pair((1 << q, COPY)) if det[scc_of[q]] else pair((1 << q, 0))
+
+    jumps = [[jump(q) for q in bits(s & final)] for s in subsets]
     pair_rows: list[list[int]] = []
     i = 0
     while i < len(pairs):
         r, b = pairs[i]
-        base = 0 if b == r else b
         row = []
-        for letter in letters:
-            r2 = post(r, letter, succ_in)
-            row.append(pair((r2, post(base, letter, succ_in) | (r2 & final))) if r2 else -1)
+        if b == COPY:
+            for letter in letters:
+                r2 = post(r, letter, succ_in)
+                row.append(pair((r2, COPY)) if r2 else -1)
+        else:
+            base = 0 if b == r else b
+            for letter in letters:
+                r2 = post(r, letter, succ_in)
+                row.append(pair((r2, post(base, letter, succ_in) | (r2 & final))) if r2 else -1)
         pair_rows.append(row)
         i += 1
 
-    accepting = {j for j, (r, b) in enumerate(pairs) if b == r and r}
+    accepting = {
+        j for j, (r, b) in enumerate(pairs) if (b == r and r) or (b == COPY and r & final)
+    }
 
     def set_name(states: int) -> str:
         return "{" + ", ".join(nba.names[q] for q in bits(states)) + "}"
+
+    def pair_name(r: int, b: int) -> str:
+        if b == COPY:
+            return nba.names[bits(r)[0]]
+        return f"({set_name(r)} | {set_name(b)})"
 
     return _assemble(
         nba.atoms,
         [set_name(s) for s in subsets],
         sub_rows,
         jumps,
-        [f"({set_name(r)} | {set_name(b)})" for r, b in pairs],
+        [pair_name(r, b) for r, b in pairs],
         pair_rows,
         accepting,
         text,
     )
+
+
+COPY = -1  # marks an accepting-component state that copies one NBA state (no breakpoint)
 
 
 def _assemble(

@@ -65,12 +65,14 @@ def test_recurrence_formulas_are_small_deterministic_automata(text, states):
     assert len(ldba.states) == states
 
 
-def test_f_g_a_needs_the_breakpoint_construction():
-    # F G a has no deterministic Buchi automaton, so an epsilon-move must exist.
+def test_f_g_a_needs_an_epsilon_move():
+    # F G a has no deterministic Buchi automaton. The NBA is deterministic inside the SCC of
+    # G a, so the jump goes to a plain copy of that state: {F G a} -> {F G a, G a} -eps-> G a.
     ldba = to_ldba("F G a")
     check_shape(ldba)
-    assert ldba.epsilon
-    assert any(" | " in ldba.states[q] for q in ldba.accepting_component)
+    assert ldba.states == ("{F G a}", "{F G a, G a}", "G a")
+    assert ldba.epsilon == ((1, 2),)
+    assert ldba.accepting == ldba.accepting_component == frozenset({2})
     assert ldba_accepts(ldba, (NONE, NONE), (A,))
     assert not ldba_accepts(ldba, (A,), (A, NONE))
 
@@ -121,13 +123,18 @@ def test_generalized_breakpoint_names_levels():
 
 
 def test_semi_determinize_names_and_shape():
-    ldba = semi_determinize(nba_of(parse("G F a & F G b")))
+    # G F (a & X F b): the NBA is nondeterministic inside its accepting SCC -> breakpoints
+    ldba = semi_determinize(nba_of(parse("G F (a & X F b)")))
     check_shape(ldba)
     assert ldba.epsilon
     init = [ldba.states[q] for q in range(len(ldba.states)) if q not in ldba.accepting_component]
     assert all(n.startswith("{") and n.endswith("}") for n in init)
-    for q in ldba.accepting_component:
-        assert ldba.states[q].startswith("({") and " | " in ldba.states[q]
+    pairs = [ldba.states[q] for q in ldba.accepting_component if ldba.states[q].startswith("({")]
+    assert pairs and all(" | " in n for n in pairs)
+    assert all(ldba.states[q].startswith("({") for q in ldba.accepting)
+    ab = (A, B)
+    assert ldba_accepts(ldba, (), ab)
+    assert not ldba_accepts(ldba, (A,), (B,))
 
 
 @pytest.mark.parametrize(
