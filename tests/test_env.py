@@ -179,6 +179,13 @@ def test_start_region_sampling_is_seeded(tmp_path: Path) -> None:
     env.close()
 
 
+def test_reset_pose_inside_an_obstacle_is_refused(tmp_path: Path) -> None:
+    env = ArenaEnv(small_task(tmp_path))
+    with pytest.raises(ValueError, match="overlap an obstacle"):
+        env.reset(options={"pose": (2.5, 2.0, 0.0)})
+    env.close()
+
+
 def test_bad_arguments() -> None:
     with pytest.raises(ValueError, match="render_mode"):
         ArenaEnv(CASE2, render_mode="human")

@@ -101,7 +101,8 @@ class ArenaEnv(gym.Env):
         d = self.geometry.surface_distance(self._pose[0], self._pose[1])
         collision = d < CONTACT_RANGE and self.world.in_contact()
         obs, info = self._observe(v, w, collision, d)
-        self._trail.append(self._pose[:2])
+        if self.render_mode is not None:
+            self._trail.append(self._pose[:2])
         terminated = bool(collision and self.task.episode.terminate_on_collision)
         truncated = self._steps >= self.task.episode.max_steps
         return obs, 0.0, terminated, truncated, info
@@ -126,8 +127,11 @@ class ArenaEnv(gym.Env):
         `options={"pose": (x, y, heading)}` places the robot explicitly (tests, scripted runs).
         """
         if "pose" in options:
-            x, y, h = options["pose"]
-            return float(x), float(y), float(h)
+            x, y, h = (float(v) for v in options["pose"])
+            if self.geometry.surface_distance(x, y) < 0.0:
+                raise ValueError(f"options['pose'] = ({x}, {y}): the robot would overlap an "
+                                 "obstacle or wall; choose a free position")
+            return x, y, h
         rb = self.task.robot
         if rb.start is not None:
             return rb.start.x, rb.start.y, rb.start.heading
