@@ -29,10 +29,11 @@ obstacles:
   - {name: shelf, shape: box, center: [2.35, 2.35], size: [0.4, 0.4]}
 
 regions:
-  start: {shape: circle, center: [0.7, 0.7], radius: 0.3, color: grey}
-  water: {shape: rect, center: [2.2, 0.7], size: [0.5, 0.5], color: cyan}
-  food: {shape: rect, center: [2.4, 0.7], size: [0.5, 0.5], color: orange}   # overlaps water
-  books: {shape: circle, center: [0.7, 2.3], radius: 0.3, color: purple}
+  start: {shape: circle, center: [0.7, 0.7], radius: 0.35, color: grey}
+  # the counter: water and food overlap on x in [1.95, 2.45], a 0.5 m x 0.7 m patch
+  water: {shape: rect, center: [2.1, 0.7], size: [0.7, 0.7], color: cyan}
+  food: {shape: rect, center: [2.3, 0.7], size: [0.7, 0.7], color: orange}
+  books: {shape: circle, center: [0.7, 2.3], radius: 0.35, color: purple}
 
 task:
   formula: "F(water & food & F(start & F(books & F start)))"
@@ -40,8 +41,8 @@ task:
 
 cost:
   d_safe: 0.2
-  # h_C on the undiscounted episode cost; the scripted reference completes it at ~320.
-  limit: 450
+  # h_C on the undiscounted episode cost; the scripted reference completes it at ~290.
+  limit: 400
 
 episode:
   max_steps: 300
