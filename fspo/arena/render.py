@@ -95,8 +95,10 @@ class ArenaPainter:
         rb = spec.robot
         if rb.start is not None:
             self._circle(d, rb.start.x, rb.start.y, rb.radius, outline=(0, 0, 0, 160), width=1)
-            sx, sy = self.px(rb.start.x, rb.start.y)
-            d.text((sx, sy + rb.radius * self.scale + 6), "start", fill=(0, 0, 0), anchor="mm")
+            if not any(r.name == "start" for r in spec.regions):  # else named already
+                sx, sy = self.px(rb.start.x, rb.start.y)
+                d.text((sx, sy + rb.radius * self.scale + 6), "start", fill=(0, 0, 0),
+                       anchor="mm")
         elif rb.start_region is not None:
             a = rb.start_region
             if isinstance(a, Circle):
