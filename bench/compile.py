@@ -2,8 +2,9 @@
 
 Every formula of tests/data/*.ltl plus the paper's formulas (Case 1 and Case 2 as printed in
 Sec. IV, Example 1's delivery formula as printed, and the delivery task as meant by Fig. 2).
-Each formula is compiled once, in one process, in a fresh memo (the constructions cache
-their TGBAs and DFAs). Run by hand:
+All formulas are compiled in one process, starting from an empty memo (the constructions
+cache TGBAs and DFAs; `to_ldba` builds the DFA too, so the `ms` column, LDBA plus DFA, is
+the honest per-formula figure). Run by hand:
 
     .venv/bin/python bench/compile.py            # table and totals
     .venv/bin/python bench/compile.py --quiet    # totals only
@@ -18,8 +19,7 @@ import time
 from pathlib import Path
 
 from ltl2rm import NotObligationError, parse, to_dfa, to_ldba
-from ltl2rm.dfa import _dfa_or_error
-from ltl2rm.nba import tgba_of
+from ltl2rm.translate import clear_caches
 
 DATA = Path(__file__).resolve().parent.parent / "tests" / "data"
 PAPER = {
@@ -59,9 +59,8 @@ def main() -> int:
         lines = [ln.strip() for ln in path.read_text().splitlines() if ln.strip()]
         groups[path.stem] = [(f"{path.stem}:{i + 1}", ln) for i, ln in enumerate(lines)]
     groups["paper"] = list(PAPER.items())
-    # a fresh cache: do not let one formula's memo speed up another's measurement
-    tgba_of.cache_clear()
-    _dfa_or_error.cache_clear()
+    # a fresh memo: formulas repeated across files must not be timed from the cache
+    clear_caches()
     if not args.quiet:
         print(f"{'name':16} {'LDBA st/ed/eps':>16} {'DFA st/ed':>10} {'ms':>8}  formula")
     grand = 0.0

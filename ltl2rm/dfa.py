@@ -58,6 +58,10 @@ def to_dfa(formula: Formula | str) -> DFA:
     return got
 
 
+def clear_cache() -> None:
+    _dfa_or_error.cache_clear()
+
+
 @functools.lru_cache(maxsize=512)
 def _dfa_or_error(f: Formula) -> DFA | NotObligationError:
     """Memoised, failures included: `to_ldba` asks for the DFA of the same formula."""

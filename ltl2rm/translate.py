@@ -54,6 +54,7 @@ from collections.abc import Iterable
 from ltl2rm.ast import Formula
 from ltl2rm.automata import DFA, LDBA, Edge, NotObligationError, Status
 from ltl2rm.core import as_formula, bits, to_text
+from ltl2rm.dfa import clear_cache as dfa_cache_clear
 from ltl2rm.dfa import to_dfa
 from ltl2rm.nba import (
     NBA,
@@ -83,6 +84,12 @@ def to_ldba(formula: Formula | str) -> LDBA:
         candidates = [semi_determinize(nba, text), semi_determinize_tgba(tgba_of(f), text)]
     # the smallest; on ties the first (the DFA's residual names read best)
     return min(candidates, key=lambda a: len(a.states))
+
+
+def clear_caches() -> None:
+    """Forget the memoised TGBAs and DFAs (for benchmarks that time each formula afresh)."""
+    tgba_of.cache_clear()
+    dfa_cache_clear()
 
 
 def ldba_of_dfa(dfa: DFA) -> LDBA:
