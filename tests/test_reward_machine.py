@@ -133,3 +133,50 @@ def test_total_reward_of_every_path_to_done_is_the_same():
 def test_non_obligation_has_no_reward_machine():
     with pytest.raises(NotObligationError, match="ldba"):
         to_reward_machine("G F a")
+
+
+def _obligations() -> list[str]:
+    from pathlib import Path
+
+    from oracle import read_formulas
+
+    data = Path(__file__).parent / "data"
+    out = []
+    for text in read_formulas(data / "dac_patterns.ltl") + read_formulas(data / "p_patterns.ltl"):
+        try:
+            ltl2rm.to_dfa(text)
+        except NotObligationError:
+            continue
+        out.append(text)
+    return out
+
+
+@pytest.mark.parametrize("text", _obligations())
+def test_every_run_that_finishes_earns_each_stage_once(text):
+    """With r_s = 2^(s-1) the progress rewards of a run that reaches done must add up to
+    2^d0 - 1 (each stage passed exactly once), whatever letters it reads on the way."""
+    import random
+
+    cfg = RewardConfig(r0=-0.5, progress=tuple(float(2**i) for i in range(16)), violation=-1e6)
+    rm = to_reward_machine(text, cfg)
+    d0 = rm.distance[rm.initial]
+    rng = random.Random(3)
+    k = 1 << len(rm.atoms)
+    finished = 0
+    for _ in range(30):
+        q, earned = rm.initial, 0.0
+        for _ in range(60):
+            # prefer letters that keep the goal reachable, so that runs do finish
+            options = [a for a in range(k) if rm.distance[rm.delta[q][a]] is not None] or [0]
+            a = rng.choice(options)
+            earned += max(rm.reward[q][a], 0.0)
+            q = rm.delta[q][a]
+            if rm.status[q] is not Status.OPEN:
+                break
+        if rm.status[q] is Status.DONE:
+            finished += 1
+            assert earned == 2**d0 - 1, (text, d0, earned)
+        if rm.status[q] is Status.VIOLATED:
+            assert rm.states[q] == "false"
+    if d0 is not None:
+        assert finished > 0
