@@ -334,7 +334,8 @@ def semi_determinize_tgba(tgba: TGBA, text: str = "") -> LDBA:
     reached by a path that took a transition with mark i since the last breakpoint. When B == R
     (a breakpoint for mark i) the next level i + 1 (mod k) starts from B = {}; the states with
     B == R != {} at level k - 1 are the Buchi states. Jumps go to ({q}, {}, 0) for the TGBA
-    states q of accepting SCCs only: an accepting run ends in one.
+    states q of accepting SCCs only, and R, B follow only transitions inside q's SCC: an
+    accepting run ends in one accepting SCC.
     """
     k = max(tgba.num_marks, 1)
     all_marks = (1 << tgba.num_marks) - 1
