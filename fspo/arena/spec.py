@@ -247,9 +247,8 @@ class _Section:
             data = _Map()
             data.line, data.key_lines = parent_line, {}
         if not isinstance(data, dict):
-            raise ctx.fail(
-                _line(data) or parent_line, path, f"expected a mapping, got {_kind(data)}"
-            )
+            raise ctx.fail(_line(data) or parent_line, path or "top level",
+                           f"expected a mapping of keys, got {_kind(data)}")
         if not isinstance(data, _Map):  # a plain mapping given in Python
             m = _Map(data)
             m.line, m.key_lines = parent_line, {}
