@@ -168,7 +168,8 @@ class WeakUntil(Formula):
 
 @dataclass(frozen=True, slots=True)
 class Release(Formula):
-    """`left R right` (`left V right`): right holds up to and including the first left, or forever."""
+    """`left R right` (`left V right`): right holds up to and including the first left,
+    or forever."""
 
     left: Formula
     right: Formula

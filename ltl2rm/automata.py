@@ -14,7 +14,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
-from enum import Enum
+from enum import StrEnum
 
 
 class AutomatonError(ValueError):
@@ -25,7 +25,7 @@ class NotObligationError(ValueError):
     """The formula's truth is not decided by finite prefixes: no DFA / reward machine exists."""
 
 
-class Status(str, Enum):
+class Status(StrEnum):
     """What a state of the deterministic automaton knows about the task."""
 
     DONE = "done"  # every continuation satisfies the formula
@@ -112,11 +112,15 @@ class LDBA:
             for e in self.edges:
                 if e.source == q:
                     if union & e.guard:
-                        raise AutomatonError(f"state {q} of the accepting component is not deterministic")
+                        raise AutomatonError(
+                            f"state {q} of the accepting component is not deterministic"
+                        )
                     union |= e.guard
         for src, dst in self.epsilon:
             if src in self.accepting_component or dst not in self.accepting_component:
-                raise AutomatonError(f"epsilon-move {src}->{dst} must go initial -> accepting component")
+                raise AutomatonError(
+                    f"epsilon-move {src}->{dst} must go initial -> accepting component"
+                )
         if not self.accepting <= self.accepting_component:
             raise AutomatonError("accepting states must lie in the accepting component")
 

@@ -134,6 +134,7 @@ def _build(f: Formula) -> DFA:
     _verify(dfa_delta, dfa_acc, tgba_of(f, True), tgba_of(f, False), text)
 
     status = _status(dfa_delta, dfa_acc)
+    dfa_delta, dfa_acc, reps, status = _renumber(dfa_delta, dfa_acc, reps, status)
     names = []
     for q, rep in enumerate(reps):
         if status[q] is Status.DONE:
@@ -253,6 +254,26 @@ def _quotient(
             for v in comp:
                 accepting[v] = even
     return rows, accepting, reps
+
+
+_STATUS_RANK = {Status.OPEN: 0, Status.DONE: 1, Status.VIOLATED: 2}
+
+
+def _renumber(
+    delta: list[list[int]], accepting: list[bool], reps: list[int], status: list[Status]
+) -> tuple[list[list[int]], list[bool], list[int], list[Status]]:
+    """Initial state 0, then open states in BFS order, then done, then the violation sink.
+
+    So a task's chain reads q0 -> q1 -> ... -> done as in the paper's Fig. 2.
+    """
+    order = sorted(range(len(delta)), key=lambda q: (q != 0, _STATUS_RANK[status[q]], q))
+    new = {old: i for i, old in enumerate(order)}
+    return (
+        [[new[t] for t in delta[q]] for q in order],
+        [accepting[q] for q in order],
+        [reps[q] for q in order],
+        [status[q] for q in order],
+    )
 
 
 def _status(delta: list[list[int]], accepting: list[bool]) -> list[Status]:

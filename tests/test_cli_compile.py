@@ -48,14 +48,14 @@ def test_reward_machine_text_of_paper_case(capsys) -> None:
     # is a violation (-100); b and y at once passes both stages (+40); waiting costs r0.
     assert ("q0", "q0", "!b & !g & !y", "-1") in rows
     assert ("q0", "q1", "b & !g & !y", "+20") in rows
-    assert ("q0", "q2", "(!b & y) | (g & !y)", "-100") in rows
-    assert ("q0", "q3", "b & y", "+40") in rows
-    assert ("q1", "q3", "y", "+20") in rows
-    assert ("q1", "q2", "g & !y", "-100") in rows
+    assert ("q0", "q3", "(!b & y) | (g & !y)", "-100") in rows
+    assert ("q0", "q2", "b & y", "+40") in rows
+    assert ("q1", "q2", "y", "+20") in rows
+    assert ("q1", "q3", "g & !y", "-100") in rows
     states = out.split("\nedges\n")[0]
     assert "->q0   open      2" in states
-    assert "q2     violated  -" in states
-    assert "q3     done      0         true" in states
+    assert "q3     violated  -" in states
+    assert "q2     done      0         true" in states
 
 
 def test_non_obligation_falls_back_to_ldba_and_says_so(capsys) -> None:

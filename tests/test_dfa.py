@@ -184,8 +184,8 @@ def test_delivery_is_a_five_state_chain():
         DELIVERY,
         "F(start & F(books & F start))",
         "F(books & F start)",
-        "true",
         "F start",
+        "true",
     )
     assert sum(st is Status.OPEN for st in dfa.status) == 4
     assert Status.VIOLATED not in dfa.status
@@ -194,7 +194,7 @@ def test_delivery_is_a_five_state_chain():
     for labels in ({"water"}, {"water", "food"}, {"start"}, {"books"}, {"start"}):
         q = dfa.delta[q][sum(1 << dfa.atoms.index(a) for a in labels)]
         seq.append(dfa.states[q])
-    assert seq == [DELIVERY, *[dfa.states[i] for i in (1, 2, 4, 3)]]
+    assert seq == [DELIVERY, *[dfa.states[i] for i in (1, 2, 3, 4)]]
 
 
 @pytest.mark.parametrize(

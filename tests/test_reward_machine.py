@@ -25,9 +25,9 @@ def run(rm, trace):
 def test_delivery_fig2_chain():
     rm = to_reward_machine(DELIVERY, CFG)
     assert rm.num_states == 5
-    # BFS order: q3 = "F start" is found after q4 = "true" (the all-atoms letter from q2)
-    assert rm.states[3] == "true" and rm.states[4] == "F start"
-    assert rm.distance == (4, 3, 2, 0, 1)
+    # Numbered as Fig. 2: q0 .. q3 open in chain order, q4 the done state.
+    assert rm.states[3] == "F start" and rm.states[4] == "true"
+    assert rm.distance == (4, 3, 2, 1, 0)
     assert Status.VIOLATED not in rm.status
     trace = [{"water"}, {"water", "food"}, set(), {"start"}, {"books"}, {"food"}, {"start"}]
     assert run(rm, trace) == [
