@@ -58,6 +58,7 @@ class TrainConfig:
     # (an undiscounted bound, so the discounted J^C under it is never stricter), else 25
     h_c: float | None = None
     # Multipliers (eqs. 18-21). The algo suffix picks the rule: _m manual, _n learned.
+    # The violation J - h enters them divided by max(h, 1) (trainer.limit_scale).
     nu_init: float = 1.0
     mu_init: float = 1.0
     eta_nu: float = 0.05

@@ -150,6 +150,21 @@ def _info_array(info: dict, key: str, n: int, done: np.ndarray, default: float) 
     return out
 
 
+def limit_scale(limit: float) -> float:
+    """Units of the multiplier updates: J and h are divided by max(h, 1) before eqs. 18-21.
+
+    The rules themselves are the paper's; measuring the violation relative to the limit lets one
+    step size eta serve tasks whose episode costs differ by orders of magnitude (case2's early
+    J^C is ~100x its limit; a raw eta fit for it would leave mu stuck high for thousands of
+    updates once the agent is safe, against the falling multipliers of Fig. 5).
+    """
+    return max(abs(limit), 1.0)
+
+
+def relative_violation(j: float, limit: float) -> float:
+    return (j - limit) / limit_scale(limit)
+
+
 # ---------------------------------------------------------------------------------------------
 # State that a checkpoint carries
 
@@ -527,17 +542,17 @@ class Trainer:
                 self.j_d = float(ro.values[..., 2].mean()) * s_d
         m: dict[str, float] = {"J_C": self.j_c, "J_D": self.j_d, "div_mean": float(ro.div.mean())}
         if cfg.algo == "ppo_lag":  # RCPO: lambda by projected ascent, before the policy step
-            self.lam = max(0.0, self.lam + cfg.lambda_lr * (self.j_c - cfg.h_c))
+            self.lam = max(0.0, self.lam + cfg.lambda_lr * relative_violation(self.j_c, cfg.h_c))
         m.update(self.reward_step(b))  # -> theta_{k+1/3}
         m["proj_d_kl"] = m["proj_c_kl"] = m["D_hat"] = m["C_hat"] = math.nan
         if cfg.uses_baseline:  # step 2 -> theta_{k+2/3}, then nu (lines 6-7)
             m["proj_d_kl"], m["D_hat"] = self.projection(
                 b, self.proj_d_opt, b.adv_d * s_d, self.j_d, cfg.beta, cfg.h_d, self.nu.value)
-            self.nu.update(self.j_d, cfg.h_d)
+            self.nu.update(self.j_d / limit_scale(cfg.h_d), cfg.h_d / limit_scale(cfg.h_d))
         if cfg.algo in ("fspo_m", "fspo_n", "spo_m", "spo_n"):  # step 3 -> theta_{k+1}, then mu
             m["proj_c_kl"], m["C_hat"] = self.projection(
                 b, self.proj_c_opt, b.adv_c * s_c, self.j_c, cfg.eta, cfg.h_c, self.mu.value)
-            self.mu.update(self.j_c, cfg.h_c)
+            self.mu.update(self.j_c / limit_scale(cfg.h_c), cfg.h_c / limit_scale(cfg.h_c))
         m["nu"], m["mu"], m["lambda"] = self.nu.value, self.mu.value, self.lam
         self.update_idx += 1
         return m
