@@ -83,10 +83,14 @@ class RewardMachineWrapper(gym.Wrapper):
         shaping: str = "none",
         gamma: float = 0.99,
         distance_weight: float = 10.0,
+        rm_potential: str = "value",
+        stage_weight: float = 20.0,
     ) -> None:
         super().__init__(env)
         if shaping not in SHAPINGS:
             raise ValueError(f"shaping must be one of {SHAPINGS}, got {shaping!r}")
+        if rm_potential not in ("value", "stages"):
+            raise ValueError(f"rm_potential must be 'value' or 'stages', got {rm_potential!r}")
         self.rm = rm
         self.shaping = shaping
         self.gamma = gamma
@@ -112,6 +116,12 @@ class RewardMachineWrapper(gym.Wrapper):
             self._areas, self._diag = {}, 1.0
         self.letters = letters
         self.values = rm_values(rm, gamma, letters) if shaping != "none" else (0.0,) * n
+        if shaping != "none" and rm_potential == "stages":
+            # (added by the learner, issue 4) Phi(q) = -stage_weight * stages left: V*(q) of the
+            # RM alone assumes progress is instant, so it pre-pays every RM reward in q and a
+            # completed stage nets ~0 (with the distance term, < 0): PPO then never learned
+            # stage 2 of delivery / case2. Stages left keep every completed stage positive.
+            self.values = tuple(0.0 if d is None else -stage_weight * d for d in rm.distance)
         self._targets = progress_targets(rm, letters)
         self._q = rm.initial
         self._phi = 0.0
@@ -170,6 +180,8 @@ def make_arena(
     shaping: str = "none",
     gamma: float = 0.99,
     distance_weight: float = 10.0,
+    rm_potential: str = "value",
+    stage_weight: float = 20.0,
     rm: RewardMachine | None = None,
     render_size: int = 400,
 ) -> gym.Env:
@@ -185,4 +197,5 @@ def make_arena(
     if missing:
         raise ValueError(f"reward machine atoms {sorted(missing)} name no region of the task")
     return RewardMachineWrapper(env, rm, shaping=shaping, gamma=gamma,
-                                distance_weight=distance_weight)
+                                distance_weight=distance_weight, rm_potential=rm_potential,
+                                stage_weight=stage_weight)
