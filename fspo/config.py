@@ -26,7 +26,17 @@ class TrainConfig:
     env_id: str = "fspo/Arena-v0"
     algo: str = "fspo_m"
     shaping: str = "rm+distance"  # passed to the env; metrics always use raw info["rm_reward"]
-    distance_weight: float = 10.0  # k of the arena's "rm+distance" potential (README, arena)
+    distance_weight: float = 30.0  # k of the arena's "rm+distance" potential (README, arena)
+    # The RM part of the potential: "stages" = -stage_weight * stages left to acceptance,
+    # "value" = V*(q) of the RM alone. V*(q) pre-pays each RM reward (progress is instant in the
+    # RM alone), so a completed stage nets ~0, < 0 with the distance term; PPO with it never
+    # got past stage 1 of delivery or case2 in 150k steps (README, section train).
+    rm_potential: str = "stages"
+    stage_weight: float = 20.0
+    # discount of the shaping term F = g Phi(s') - Phi(s); None = gamma. With g < 1 a negative
+    # potential pays (1 - g) |Phi| per step for standing still where Phi is low (far from the
+    # target); g close to 1 keeps that bias small.
+    shaping_gamma: float | None = 0.999
     seed: int = 0
     total_steps: int = 200_000  # env steps of this phase (the baseline has its own budget)
     num_envs: int = 2
@@ -108,6 +118,8 @@ def validate(cfg: TrainConfig) -> list[str]:
         p.append(f"baseline_algo {cfg.baseline_algo!r} must be 'ppo' or 'ppo_lag'")
     if cfg.shaping not in SHAPINGS:
         p.append(f"shaping {cfg.shaping!r} is not one of {', '.join(SHAPINGS)}")
+    if cfg.rm_potential not in ("stages", "value"):
+        p.append(f"rm_potential {cfg.rm_potential!r} must be 'stages' or 'value'")
     if cfg.reward_step not in ("clip", "kl"):
         p.append(f"reward_step {cfg.reward_step!r} must be 'clip' (eq. 7) or 'kl' (eq. 6)")
     for name in ("num_envs", "num_steps", "update_epochs", "num_minibatches", "checkpoint_every"):
@@ -125,6 +137,8 @@ def validate(cfg: TrainConfig) -> list[str]:
             f"num_steps * num_envs = {cfg.batch_size} is not divisible by "
             f"num_minibatches = {cfg.num_minibatches}"
         )
+    if cfg.shaping_gamma is not None and not 0.0 < cfg.shaping_gamma < 1.0:
+        p.append(f"shaping_gamma must be in (0, 1), got {cfg.shaping_gamma}")
     if cfg.h_c is not None and cfg.h_c < 0:
         p.append(f"h_c must be >= 0, got {cfg.h_c}")
     for name in ("nu_init", "mu_init", "lambda_init"):
@@ -136,7 +150,7 @@ def validate(cfg: TrainConfig) -> list[str]:
 _FIELDS = {f.name: f for f in fields(TrainConfig)}
 
 
-_OPTIONAL_FLOATS = ("h_c",)
+_OPTIONAL_FLOATS = ("h_c", "shaping_gamma")
 
 
 def _coerce(name: str, value: Any) -> Any:

@@ -108,7 +108,11 @@ def _env_kwargs(cfg: TrainConfig) -> dict[str, Any]:
     # Arena envs take the task and the shaping; a generic env id gets no extra arguments.
     if not cfg.task:
         return {}
-    kwargs: dict[str, Any] = {"task": cfg.task, "shaping": cfg.shaping, "gamma": cfg.gamma}
+    g = cfg.gamma if cfg.shaping_gamma is None else cfg.shaping_gamma
+    kwargs: dict[str, Any] = {"task": cfg.task, "shaping": cfg.shaping, "gamma": g}
+    if cfg.shaping != "none":
+        kwargs["rm_potential"] = cfg.rm_potential
+        kwargs["stage_weight"] = cfg.stage_weight
     if cfg.shaping == "rm+distance":
         kwargs["distance_weight"] = cfg.distance_weight
     return kwargs
