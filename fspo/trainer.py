@@ -505,10 +505,13 @@ class Trainer:
         trust_coef: float,
         limit: float,
         multiplier: float,
+        baseline_dist: tuple[torch.Tensor, torch.Tensor] | None = None,
+        div_old: torch.Tensor | None = None,
     ) -> tuple[float, float]:
         """Lines 6 / 8: minimise eq. 11 (or 16) by gradient steps from the anchor (the policy
         of the previous step), with the surrogate of eq. 12 (or 17). Returns (KL to the anchor,
-        surrogate value at the result)."""
+        surrogate value at the result). `baseline_dist` (pi_B at the batch states) selects the
+        divergence surrogate of eq. 12, whose cost D depends on pi_theta itself."""
         cfg = self.cfg
         with torch.no_grad():
             a_mean, a_log_std = self._dist(b.obs)
@@ -517,12 +520,17 @@ class Trainer:
             mean, log_std = self._dist(b.obs)
             ratio = torch.exp(gaussian_log_prob(mean, log_std, b.actions) - b.logp)
             kl_old = gaussian_kl(b.mean, b.log_std, mean, log_std)
-            surr = losses.constraint_surrogate(j_old, ratio, adv, kl_old, trust_coef, limit,
-                                               cfg.gamma)
+            if baseline_dist is not None and div_old is not None:
+                div_new = gaussian_kl(mean, log_std, *baseline_dist)
+                surr = losses.divergence_surrogate(j_old, ratio, adv, div_new, div_old, kl_old,
+                                                   trust_coef, limit, cfg.gamma)
+            else:
+                surr = losses.constraint_surrogate(j_old, ratio, adv, kl_old, trust_coef, limit,
+                                                   cfg.gamma)
             kl_anchor = gaussian_kl(a_mean, a_log_std, mean, log_std)
             loss = losses.projection_loss(kl_anchor, multiplier, surr)
             kl_anchor_v, surr_v = float(kl_anchor.mean().detach()), float(surr.detach())
-            if cfg.target_kl and kl_anchor_v > cfg.target_kl:
+            if cfg.proj_target_kl and kl_anchor_v > cfg.proj_target_kl:
                 break  # stay in the neighbourhood of the anchor
             opt.zero_grad()
             loss.backward()
@@ -550,8 +558,12 @@ class Trainer:
         m.update(self.reward_step(b))  # -> theta_{k+1/3}
         m["proj_d_kl"] = m["proj_c_kl"] = m["D_hat"] = m["C_hat"] = math.nan
         if cfg.uses_baseline:  # step 2 -> theta_{k+2/3}, then nu (lines 6-7)
+            assert self.baseline is not None
+            with torch.no_grad():
+                b_dist = self.baseline.dist_raw(b.raw_obs)
             m["proj_d_kl"], m["D_hat"] = self.projection(
-                b, self.proj_d_opt, b.adv_d * s_d, self.j_d, cfg.beta, cfg.h_d, self.nu.value)
+                b, self.proj_d_opt, b.adv_d * s_d, self.j_d, cfg.beta, cfg.h_d, self.nu.value,
+                baseline_dist=b_dist, div_old=ro.div.reshape(-1))
             self.nu.update(self.j_d / limit_scale(cfg.h_d), cfg.h_d / limit_scale(cfg.h_d))
         if cfg.algo in ("fspo_m", "fspo_n", "spo_m", "spo_n"):  # step 3 -> theta_{k+1}, then mu
             m["proj_c_kl"], m["C_hat"] = self.projection(

@@ -74,3 +74,24 @@ def test_gaussian_kl_by_hand_one_dimension():
     kl = gaussian_kl(torch.tensor([[0.0]]), torch.tensor([[0.0]]), torch.tensor([[1.0]]),
                      torch.tensor([[math.log(2.0)]]))
     assert float(kl) == pytest.approx(math.log(2.0) + 0.25 - 0.5)
+
+
+def test_divergence_surrogate_eq12_by_hand():
+    ratio, adv = torch.tensor([1.0, 0.5]), torch.tensor([4.0, -2.0])
+    div_new, div_old = torch.tensor([0.3, 0.1]), torch.tensor([0.1, 0.1])
+    kl = torch.tensor([0.01, 0.03])
+    # J + (E[ratio A] + E[D_new - D_old]) / (1 - gamma) + beta sqrt(E[KL]) - h
+    want = 2.0 + (1.5 + 0.1) / 0.1 + 2.0 * math.sqrt(0.02) - 1.0
+    got = losses.divergence_surrogate(2.0, ratio, adv, div_new, div_old, kl, 2.0, 1.0, 0.9)
+    assert float(got) == pytest.approx(want)
+
+
+def test_divergence_surrogate_pulls_toward_the_baseline():
+    # one gradient step on D_theta alone moves the mean toward pi_B's mean
+    mean = torch.zeros(4, 1, requires_grad=True)
+    log_std = torch.zeros(4, 1)
+    div_new = gaussian_kl(mean, log_std, torch.ones(4, 1), torch.zeros(4, 1))
+    surr = losses.divergence_surrogate(0.0, torch.ones(4), torch.zeros(4), div_new,
+                                       torch.zeros(4), torch.zeros(4), 0.0, 0.0, 0.9)
+    surr.backward()
+    assert (mean.grad < 0).all()  # descent increases the mean toward 1
