@@ -68,6 +68,9 @@ class TrainConfig:
     # cost limit h^C on the discounted episode cost J^C; None = the task's `cost.limit`
     # (an undiscounted bound, so the discounted J^C under it is never stricter), else 25
     h_c: float | None = None
+    # what J^C measures: "episode" = the undiscounted episode cost (the unit of a task's
+    # cost.limit, see the arena README), "discounted" = sum_t gamma^t c_t (the paper's J^C)
+    cost_measure: str = "episode"
     # Multipliers (eqs. 18-21). The algo suffix picks the rule: _m manual, _n learned.
     # The violation J - h enters them divided by max(h, 1) (trainer.limit_scale).
     nu_init: float = 1.0
@@ -119,6 +122,8 @@ def validate(cfg: TrainConfig) -> list[str]:
         p.append(f"baseline_algo {cfg.baseline_algo!r} must be 'ppo' or 'ppo_lag'")
     if cfg.shaping not in SHAPINGS:
         p.append(f"shaping {cfg.shaping!r} is not one of {', '.join(SHAPINGS)}")
+    if cfg.cost_measure not in ("episode", "discounted"):
+        p.append(f"cost_measure {cfg.cost_measure!r} must be 'episode' or 'discounted'")
     if cfg.rm_potential not in ("stages", "value"):
         p.append(f"rm_potential {cfg.rm_potential!r} must be 'stages' or 'value'")
     if cfg.reward_step not in ("clip", "kl"):

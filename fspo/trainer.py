@@ -11,10 +11,11 @@
 Variants: SPO skips step 2; PPO-Lagrangian replaces steps 1-3 by PPO-clip on the advantage
 (A^R - lambda A^C) / (1 + lambda) with projected ascent on lambda (RCPO); PPO is step 1 only.
 
-Estimates of J. J^C and J^D (eqs. 12, 17, 18-21) are the mean *discounted* episode sums
-(sum_t gamma^t c_t, resp. D(s_t)) of the episodes that ended during the rollout; when none
-ended the previous estimate is kept (before the first episode ends: the critic's mean value
-at the rollout's states). D(s) = KL(pi_k(.|s) || pi_B(.|s)) is computed in closed form for the
+Estimates of J. J^D (eqs. 12, 18, 20) is the mean discounted episode sum of D(s_t) over the
+episodes that ended during the rollout; J^C (eqs. 17, 19, 21) is their mean undiscounted
+episode cost (config cost_measure="episode", the unit of a task's cost.limit) or discounted
+sum ("discounted", the paper's definition). When no episode ended the previous estimate is
+kept (before the first episode ends: the critic's mean value at the rollout's states). D(s) = KL(pi_k(.|s) || pi_B(.|s)) is computed in closed form for the
 rollout policy at every visited state once the rollout is complete.
 """
 
@@ -545,7 +546,8 @@ class Trainer:
         sr, s_c, s_d = (sc.scale for sc in self.scalers)
         b = ro.batch(self.last_values, cfg.gamma, cfg.gae_lambda, (sr, s_c, s_d))
         if rows:
-            self.j_c = float(np.mean([r["discounted_cost"] for r in rows]))
+            key = "cost" if cfg.cost_measure == "episode" else "discounted_cost"
+            self.j_c = float(np.mean([r[key] for r in rows]))
             self.j_d = float(np.mean([r["discounted_div"] for r in rows]))
         else:
             if self.j_c is None:
