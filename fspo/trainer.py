@@ -15,7 +15,8 @@ Estimates of J. J^D (eqs. 12, 18, 20) is the mean discounted episode sum of D(s_
 episodes that ended during the rollout; J^C (eqs. 17, 19, 21) is their mean undiscounted
 episode cost (config cost_measure="episode", the unit of a task's cost.limit) or discounted
 sum ("discounted", the paper's definition). When no episode ended the previous estimate is
-kept (before the first episode ends: the critic's mean value at the rollout's states). D(s) = KL(pi_k(.|s) || pi_B(.|s)) is computed in closed form for the
+kept (before the first episode ends: the critic's mean value at the rollout's states).
+D(s) = KL(pi_k(.|s) || pi_B(.|s)) is computed in closed form for the
 rollout policy at every visited state once the rollout is complete.
 """
 
