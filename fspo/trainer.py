@@ -509,10 +509,12 @@ class Trainer:
         multiplier: float,
         baseline_dist: tuple[torch.Tensor, torch.Tensor] | None = None,
         div_old: torch.Tensor | None = None,
+        div_scale: float = 1.0,
     ) -> tuple[float, float]:
         """Lines 6 / 8: minimise eq. 11 (or 16) by gradient steps from the anchor (the policy
         of the previous step), with the surrogate of eq. 12 (or 17). Returns (KL to the anchor,
-        surrogate value at the result). `baseline_dist` (pi_B at the batch states) selects the
+        surrogate value at the result, in the critic's unit). `baseline_dist` (pi_B at the batch
+        states) selects the
         divergence surrogate of eq. 12, whose cost D depends on pi_theta itself."""
         cfg = self.cfg
         with torch.no_grad():
@@ -524,8 +526,9 @@ class Trainer:
             kl_old = gaussian_kl(b.mean, b.log_std, mean, log_std)
             if baseline_dist is not None and div_old is not None:
                 div_new = gaussian_kl(mean, log_std, *baseline_dist)
-                surr = losses.divergence_surrogate(j_old, ratio, adv, div_new, div_old, kl_old,
-                                                   trust_coef, limit, cfg.gamma)
+                surr = losses.divergence_surrogate(j_old, ratio, adv, div_new / div_scale,
+                                                   div_old / div_scale, kl_old, trust_coef,
+                                                   limit, cfg.gamma)
             else:
                 surr = losses.constraint_surrogate(j_old, ratio, adv, kl_old, trust_coef, limit,
                                                    cfg.gamma)
@@ -564,13 +567,19 @@ class Trainer:
             assert self.baseline is not None
             with torch.no_grad():
                 b_dist = self.baseline.dist_raw(b.raw_obs)
+            # Constraints in the critic's unit: eq. 12 divided by s_d > 0 (same feasible set,
+            # multiplier rescaled). Raw units made any nu > 0 a full Adam step of the
+            # projection, whatever its size (README, section train).
             m["proj_d_kl"], m["D_hat"] = self.projection(
-                b, self.proj_d_opt, b.adv_d * s_d, self.j_d, cfg.beta, cfg.h_d, self.nu.value,
-                baseline_dist=b_dist, div_old=ro.div.reshape(-1))
+                b, self.proj_d_opt, b.adv_d, self.j_d / s_d, cfg.beta / s_d, cfg.h_d / s_d,
+                self.nu.value, baseline_dist=b_dist, div_old=ro.div.reshape(-1), div_scale=s_d)
             self.nu.update(self.j_d / limit_scale(cfg.h_d), cfg.h_d / limit_scale(cfg.h_d))
         if cfg.algo in ("fspo_m", "fspo_n", "spo_m", "spo_n"):  # step 3 -> theta_{k+1}, then mu
+            # eq. 17 divided by s_c > 0, as above; J^C is per episode (cost_measure="episode")
+            # or discounted, its limit in the same unit
             m["proj_c_kl"], m["C_hat"] = self.projection(
-                b, self.proj_c_opt, b.adv_c * s_c, self.j_c, cfg.eta, cfg.h_c, self.mu.value)
+                b, self.proj_c_opt, b.adv_c, self.j_c / s_c, cfg.eta / s_c, cfg.h_c / s_c,
+                self.mu.value)
             self.mu.update(self.j_c / limit_scale(cfg.h_c), cfg.h_c / limit_scale(cfg.h_c))
         m["nu"], m["mu"], m["lambda"] = self.nu.value, self.mu.value, self.lam
         self.update_idx += 1
