@@ -96,7 +96,10 @@ def run_one(task: str, algo: str, seed: int, steps: int, baseline_steps: int, en
         "algo": algo, "seed": seed, "env_steps": total_steps, "wall_s": round(wall, 1),
         "sps_end_to_end": round(total_steps / wall, 1),
         "sps_main_phase": round(steps / main_time, 1) if ups else None,
-        "steps_to_90pct_completion": steps_to_rate(main, "success", 0.9, window, base_steps),
+        # over the whole run: baseline episodes first, then the main phase's (shifted)
+        "steps_to_90pct_completion": steps_to_rate(
+            base + [{**r, "global_step": str(float(r["global_step"]) + base_steps)} for r in main],
+            "success", 0.9, window, 0),
         "final_safety_rate": sum(float(r["safe"]) for r in last) / max(len(last), 1),
         "final_completion_rate": sum(float(r["success"]) for r in last) / max(len(last), 1),
         "training_safety_rate": sum(float(r["safe"]) for r in main) / max(len(main), 1),
