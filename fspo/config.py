@@ -38,7 +38,7 @@ class TrainConfig:
     # target); g close to 1 keeps that bias small.
     shaping_gamma: float | None = 0.999
     seed: int = 0
-    total_steps: int = 200_000  # env steps of this phase (the baseline has its own budget)
+    total_steps: int = 100_000  # env steps of this phase (the baseline has its own budget)
     num_envs: int = 2
     num_steps: int = 1024  # vector steps per rollout (batch = num_steps * num_envs)
     gamma: float = 0.99
@@ -59,12 +59,12 @@ class TrainConfig:
     ent_coef: float = 0.0
     target_kl: float = 0.05  # stop step-1 epochs early when E[KL(pi_k, pi_theta)] exceeds it
     # Steps 2 and 3, projections (eqs. 11 and 16): full-batch gradient steps from the anchor.
-    proj_iters: int = 10
+    proj_iters: int = 20
     proj_lr: float = 3e-4
-    proj_target_kl: float = 0.02  # each projection stops once E[KL(anchor, pi_theta)] exceeds it
+    proj_target_kl: float = 0.04  # each projection stops once E[KL(anchor, pi_theta)] exceeds it
     beta: float = 1.0  # eq. 12 trust coefficient beta_k
     eta: float = 1.0  # eq. 17 trust coefficient eta_k
-    h_d: float = 20.0  # divergence limit h^D (discounted episode sum of D, nats)
+    h_d: float = 300.0  # divergence limit h^D (discounted episode sum of D, nats)
     # cost limit h^C on the discounted episode cost J^C; None = the task's `cost.limit`
     # (an undiscounted bound, so the discounted J^C under it is never stricter), else 25
     h_c: float | None = None
@@ -83,7 +83,7 @@ class TrainConfig:
     lambda_lr: float = 0.05
     # Baseline pi_B when no --baseline is given (trained first, recorded in the run dir).
     baseline_algo: str = "ppo"
-    baseline_steps: int = 150_000
+    baseline_steps: int = 400_000
     # Bookkeeping.
     checkpoint_every: int = 10  # updates
     final_window: int = 2000  # episodes of the "final" rates (paper Sec. IV-B.2)
