@@ -143,3 +143,26 @@ def read_csv(path: Path) -> dict[str, list[float]]:
             except (TypeError, ValueError):
                 out.setdefault(k, []).append(float("nan"))
     return out
+
+
+def write_reward_machine(run_dir: Path, task: str) -> list[Path]:
+    """The task's compiled reward machine as JSON (ltl2rm.io_json) and DOT (ltl2rm.io_dot) in
+    the run directory, each when its writer module exists. Returns the files written."""
+    import importlib
+
+    from fspo.arena.spec import load_task
+    from ltl2rm import to_reward_machine
+
+    spec = load_task(task)
+    rm = to_reward_machine(spec.task.formula, spec.task.rewards)
+    out = []
+    for module, name in (("ltl2rm.io_json", "reward_machine.json"),
+                         ("ltl2rm.io_dot", "reward_machine.dot")):
+        try:
+            writer = importlib.import_module(module)
+        except ModuleNotFoundError:
+            continue
+        text = writer.to_json(rm) if name.endswith(".json") else writer.to_dot(rm)
+        atomic_write_bytes(Path(run_dir) / name, text.encode())
+        out.append(Path(run_dir) / name)
+    return out

@@ -46,6 +46,7 @@ from fspo.runs import (
     MetricsCSV,
     load_checkpoint,
     save_checkpoint,
+    write_reward_machine,
     write_yaml,
 )
 
@@ -617,6 +618,8 @@ class Trainer:
                 raise TrainError(f"{self.run_dir} already holds a run; pass --resume to continue "
                                  "it or --out NEW_DIR for a new one")
             write_yaml(self.run_dir / "config.yaml", cfg.to_dict())
+            if cfg.task:
+                write_reward_machine(self.run_dir, cfg.task)
             ep_csv = MetricsCSV(self.run_dir / "episodes.csv", EPISODE_COLUMNS)
             up_csv = MetricsCSV(self.run_dir / "updates.csv", UPDATE_COLUMNS)
             tb = _tensorboard(self.run_dir)

@@ -31,9 +31,15 @@ def test_train_eval_plot(tmp_path, tiny_config, capsys):
     assert rc == 0
     text = capsys.readouterr().out
     assert "step" in text and "sps" in text and "nu" in text and "mu" in text
-    for name in ("config.yaml", "episodes.csv", "updates.csv", "policy.pt", "checkpoint.pt"):
+    for name in ("config.yaml", "episodes.csv", "updates.csv", "policy.pt", "checkpoint.pt",
+                 "reward_machine.json", "reward_machine.dot"):
         assert (out / name).exists(), name
     assert (out / "baseline" / "policy.pt").exists()  # pi_B trained first and recorded
+    from ltl2rm.io_json import from_json
+
+    rm = from_json((out / "reward_machine.json").read_text())  # round-trips to the 5-state chain
+    assert rm.num_states == 5
+    assert "digraph" in (out / "reward_machine.dot").read_text()
     assert main(["eval", str(out), "--episodes", "2", "--gif", str(tmp_path / "e.gif")]) == 0
     text = capsys.readouterr().out
     assert "safety rate" in text and "task completion rate" in text
