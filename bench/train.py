@@ -68,12 +68,14 @@ def steps_to_rate(episodes: list[dict[str, str]], key: str, rate: float, window:
 
 
 def run_one(task: str, algo: str, seed: int, steps: int, baseline_steps: int, envs: int,
-            out: Path, window: int) -> dict:
+            out: Path, window: int, baseline: Path | None = None) -> dict:
     cfg = out.with_suffix(".yaml")
     cfg.parent.mkdir(parents=True, exist_ok=True)
     cfg.write_text(f"baseline_steps: {baseline_steps}\n")
     cmd = [sys.executable, "-m", "cli.main", "train", task, "--algo", algo, "--seed", str(seed),
            "--steps", str(steps), "--envs", str(envs), "--out", str(out), "--config", str(cfg)]
+    if baseline is not None and algo in ("fspo_m", "fspo_n"):
+        cmd += ["--baseline", str(baseline / "policy.pt")]
     t0 = time.perf_counter()
     log = open(out.with_suffix(".log"), "w")  # closed below
     proc = subprocess.Popen(cmd, cwd=ROOT, stdout=log, stderr=subprocess.STDOUT)
@@ -85,9 +87,15 @@ def run_one(task: str, algo: str, seed: int, steps: int, baseline_steps: int, en
     log.close()
     if proc.returncode != 0:
         return {"algo": algo, "seed": seed, "error": f"exit {proc.returncode}, see {log.name}"}
-    base = read_rows(out / "baseline" / "episodes.csv")
+    base_dir = out / "baseline"
+    if baseline is not None and algo in ("fspo_m", "fspo_n"):
+        # a reused baseline run: its steps and training time count toward this run's budget
+        base_dir = baseline
+        wall += float(read_rows(baseline / "updates.csv")[-1]["time"])
+    base = read_rows(base_dir / "episodes.csv")
     main = read_rows(out / "episodes.csv")
-    base_steps = baseline_steps if (out / "baseline").exists() else 0
+    base_ups = read_rows(base_dir / "updates.csv")
+    base_steps = int(float(base_ups[-1]["global_step"])) if base_ups else 0
     total_steps = base_steps + steps
     last = main[-2000:]
     ups = read_rows(out / "updates.csv")
@@ -122,6 +130,8 @@ def main() -> int:
     ap.add_argument("--window", type=int, default=100, help="episodes of the moving rates")
     ap.add_argument("--out", default="runs/bench")
     ap.add_argument("--json", default=None, help="write the results here as JSON")
+    ap.add_argument("--baseline", type=Path, default=None,
+                    help="reuse this finished baseline run dir for FSPO (its steps and time count)")
     args = ap.parse_args()
     results = []
     for algo in args.algos:
@@ -129,7 +139,7 @@ def main() -> int:
             out = Path(args.out) / f"{Path(args.task).stem}-{algo}-{seed}-{time.strftime('%H%M%S')}"
             steps = args.steps if algo in ("fspo_m", "fspo_n") else args.steps + args.baseline_steps
             r = run_one(args.task, algo, seed, steps, args.baseline_steps, args.envs, out,
-                        args.window)
+                        args.window, args.baseline)
             results.append(r)
             print(json.dumps(r), flush=True)
     if args.json:

@@ -59,12 +59,12 @@ class TrainConfig:
     ent_coef: float = 0.0
     target_kl: float = 0.05  # stop step-1 epochs early when E[KL(pi_k, pi_theta)] exceeds it
     # Steps 2 and 3, projections (eqs. 11 and 16): full-batch gradient steps from the anchor.
-    proj_iters: int = 20
+    proj_iters: int = 10
     proj_lr: float = 3e-4
-    proj_target_kl: float = 0.04  # each projection stops once E[KL(anchor, pi_theta)] exceeds it
+    proj_target_kl: float = 0.02  # each projection stops once E[KL(anchor, pi_theta)] exceeds it
     beta: float = 1.0  # eq. 12 trust coefficient beta_k
     eta: float = 1.0  # eq. 17 trust coefficient eta_k
-    h_d: float = 300.0  # divergence limit h^D (discounted episode sum of D, nats)
+    h_d: float = 100.0  # divergence limit h^D (discounted episode sum of D, nats)
     # cost limit h^C on the discounted episode cost J^C; None = the task's `cost.limit`
     # (an undiscounted bound, so the discounted J^C under it is never stricter), else 25
     h_c: float | None = None
