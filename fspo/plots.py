@@ -58,6 +58,7 @@ def plot_runs(run_dirs: list[Path], out: Path, window: int = 50) -> Path:
     for ax, title in panels:
         ax.set_title(title, fontsize=10)
         ax.set_xlabel("env steps")
+        ax.ticklabel_format(axis="x", style="sci", scilimits=(0, 0))
         ax.grid(alpha=0.3)
     for k, run_dir in enumerate(run_dirs):
         ep, up = load_run(Path(run_dir))
