@@ -110,3 +110,12 @@ def test_eval_errors(tmp_path, capsys):
 
 def test_plot_errors(tmp_path, capsys):
     assert "episodes.csv" in user_error(["plot", str(tmp_path), "-o", "f.png"], capsys)
+
+
+def test_broken_task_names_file_and_line(tmp_path, capsys):
+    bad = tmp_path / "task.yaml"
+    bad.write_text("arena: {size: [3, 3]}\n")
+    err = user_error(["train", str(bad), "--out", str(tmp_path / "r"), "--vector", "sync"],
+                     capsys)
+    assert "task.yaml:1" in err
+    assert not (tmp_path / "r" / "checkpoint.pt").exists()
