@@ -146,27 +146,8 @@ def semi_determinize(nba: NBA, text: str = "") -> LDBA:
     ]
     final = _mask(q for q in nba.accepting if cyclic[scc_of[q]])
 
-    def post(states: int, letter: int, table: list[list[int]] = succ_mask) -> int:
-        out = 0
-        for q in bits(states):
-            out |= table[q][letter]
-        return out
-
     # initial component: subset construction
-    subsets = [1 << nba.initial]
-    sub_index = {subsets[0]: 0}
-    sub_rows: list[list[int]] = []
-    i = 0
-    while i < len(subsets):
-        row = []
-        for letter in letters:
-            t = post(subsets[i], letter)
-            if t and t not in sub_index:
-                sub_index[t] = len(subsets)
-                subsets.append(t)
-            row.append(sub_index[t] if t else -1)
-        sub_rows.append(row)
-        i += 1
+    subsets, sub_rows = _subset_construction(1 << nba.initial, letters, succ_mask)
 
     # accepting component: breakpoints reached by the jumps
     pairs: list[tuple[int, int]] = []
@@ -196,13 +177,13 @@ def semi_determinize(nba: NBA, text: str = "") -> LDBA:
         row = []
         if b == COPY:
             for letter in letters:
-                r2 = post(r, letter, succ_in)
+                r2 = _post(r, letter, succ_in)
                 row.append(pair((r2, COPY)) if r2 else -1)
         else:
             base = 0 if b == r else b
             for letter in letters:
-                r2 = post(r, letter, succ_in)
-                row.append(pair((r2, post(base, letter, succ_in) | (r2 & final))) if r2 else -1)
+                r2 = _post(r, letter, succ_in)
+                row.append(pair((r2, _post(base, letter, succ_in) | (r2 & final))) if r2 else -1)
         pair_rows.append(row)
         i += 1
 
@@ -310,6 +291,35 @@ def _scc_map(n: int, graph: list[list[int]]) -> tuple[list[int], list[bool]]:
     return scc_of, cyclic
 
 
+def _post(states: int, letter: int, table: list[list[int]]) -> int:
+    """The successors on `letter` of a set of states (bitmasks; `table[q][letter]` a mask)."""
+    out = 0
+    for q in bits(states):
+        out |= table[q][letter]
+    return out
+
+
+def _subset_construction(
+    start: int, letters: range, table: list[list[int]]
+) -> tuple[list[int], list[list[int]]]:
+    """Reachable subsets from `start` and their rows (index of the successor, -1 if empty)."""
+    subsets = [start]
+    index = {start: 0}
+    rows: list[list[int]] = []
+    i = 0
+    while i < len(subsets):
+        row: list[int] = []
+        for letter in letters:
+            t = _post(subsets[i], letter, table)
+            if t and t not in index:
+                index[t] = len(subsets)
+                subsets.append(t)
+            row.append(index[t] if t else -1)
+        rows.append(row)
+        i += 1
+    return subsets, rows
+
+
 def _mask(states: Iterable[int]) -> int:
     out = 0
     for q in states:
@@ -363,26 +373,7 @@ def semi_determinize_tgba(tgba: TGBA, text: str = "") -> LDBA:
         s for s in range(n) if scc_of[s] in scc_marks and scc_marks[scc_of[s]] == all_marks
     )
 
-    def post(states: int, letter: int, table: list[list[int]]) -> int:
-        out = 0
-        for q in bits(states):
-            out |= table[q][letter]
-        return out
-
-    subsets = [1 << tgba.initial]
-    sub_index = {subsets[0]: 0}
-    sub_rows: list[list[int]] = []
-    i = 0
-    while i < len(subsets):
-        srow: list[int] = []
-        for letter in letters:
-            t = post(subsets[i], letter, post_all)
-            if t and t not in sub_index:
-                sub_index[t] = len(subsets)
-                subsets.append(t)
-            srow.append(sub_index[t] if t else -1)
-        sub_rows.append(srow)
-        i += 1
+    subsets, sub_rows = _subset_construction(1 << tgba.initial, letters, post_all)
 
     triples: list[tuple[int, int, int]] = []
     index: dict[tuple[int, int, int], int] = {}
@@ -404,11 +395,11 @@ def semi_determinize_tgba(tgba: TGBA, text: str = "") -> LDBA:
             base = b
         arow: list[int] = []
         for letter in letters:
-            r2 = post(r, letter, post_in)
+            r2 = _post(r, letter, post_in)
             if not r2:
                 arow.append(-1)
                 continue
-            b2 = post(base, letter, post_in) | post(r, letter, post_mark[level])
+            b2 = _post(base, letter, post_in) | _post(r, letter, post_mark[level])
             arow.append(triple((r2, b2, level)))
         rows_acc.append(arow)
         i += 1

@@ -162,3 +162,22 @@ def random_lasso(
 def read_formulas(path) -> list[str]:
     with open(path, encoding="utf-8") as fh:
         return [line.strip() for line in fh if line.strip() and not line.startswith("#")]
+
+
+_UNARY = (ast.Not, ast.Next, ast.Finally, ast.Globally)
+_BINARY = (
+    ast.And, ast.Or, ast.Implies, ast.Equiv, ast.Xor,
+    ast.Until, ast.WeakUntil, ast.Release, ast.StrongRelease,
+)
+
+
+def random_formula(rng: random.Random, depth: int, atoms: Sequence[str] = "abc") -> ast.Formula:
+    """A seeded random formula over every operator: a leaf with probability 1/4 (or at depth 0),
+    else unary with probability 0.4, else binary."""
+    if depth == 0 or rng.random() < 0.25:
+        return ast.Atom(rng.choice(atoms))
+    if rng.random() < 0.4:
+        return rng.choice(_UNARY)(random_formula(rng, depth - 1, atoms))
+    return rng.choice(_BINARY)(
+        random_formula(rng, depth - 1, atoms), random_formula(rng, depth - 1, atoms)
+    )

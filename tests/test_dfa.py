@@ -10,7 +10,7 @@ import networkx as nx
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from oracle import random_lasso, read_formulas, satisfies, weak_accepts
+from oracle import random_formula, random_lasso, read_formulas, satisfies, weak_accepts
 from strategies import formulas, lassos
 
 from ltl2rm import DFA, NotObligationError, Status, parse, to_dfa
@@ -231,22 +231,10 @@ def test_block_of_a_transient_and_an_accepting_state_stays_accepting():
 
 def test_random_formulas_weak_acceptance_and_uniform_sccs():
     """Seeded random formulas over three atoms (about 150 obligations, 20 lassos each)."""
-    from ltl2rm import ast
-
     rng = random.Random(99)
-    atoms = [ast.Atom("a"), ast.Atom("b"), ast.Atom("c")]
-    unary = (ast.Not, ast.Next, ast.Finally, ast.Globally)
-    binary = (
-        ast.And, ast.Or, ast.Implies, ast.Equiv, ast.Xor,
-        ast.Until, ast.WeakUntil, ast.Release, ast.StrongRelease,
-    )
 
-    def gen(depth: int) -> ast.Formula:
-        if depth == 0 or rng.random() < 0.25:
-            return rng.choice(atoms)
-        if rng.random() < 0.4:
-            return rng.choice(unary)(gen(depth - 1))
-        return rng.choice(binary)(gen(depth - 1), gen(depth - 1))
+    def gen(depth: int):
+        return random_formula(rng, depth)
 
     checked = 0
     for _ in range(300):

@@ -13,7 +13,7 @@ import zlib
 from pathlib import Path
 
 import pytest
-from oracle import ldba_accepts, random_lasso, read_formulas, satisfies
+from oracle import ldba_accepts, random_formula, random_lasso, read_formulas, satisfies
 
 from ltl2rm import parse, to_ldba
 from ltl2rm.nba import nba_of, tgba_of
@@ -56,22 +56,10 @@ def test_every_pattern_on_hundreds_of_lassos(text):
 
 def test_random_formulas_thousands_of_words():
     """Seeded random formulas over three atoms, 20 lassos each (about 4000 pairs)."""
-    from ltl2rm import ast
-
     rng = random.Random(2024)
-    atoms = [ast.Atom("a"), ast.Atom("b"), ast.Atom("c")]
-    unary = (ast.Not, ast.Next, ast.Finally, ast.Globally)
-    binary = (
-        ast.And, ast.Or, ast.Implies, ast.Equiv, ast.Xor,
-        ast.Until, ast.WeakUntil, ast.Release, ast.StrongRelease,
-    )
 
-    def gen(depth: int) -> ast.Formula:
-        if depth == 0 or rng.random() < 0.25:
-            return rng.choice(atoms)
-        if rng.random() < 0.4:
-            return rng.choice(unary)(gen(depth - 1))
-        return rng.choice(binary)(gen(depth - 1), gen(depth - 1))
+    def gen(depth: int):
+        return random_formula(rng, depth)
 
     for _ in range(200):
         f = gen(4)
