@@ -243,3 +243,12 @@ class RewardMachine:
     def edges(self) -> tuple[Edge, ...]:
         """Merged edges, one per state pair."""
         return merged_edges(self.delta)
+
+    def reward_edges(self) -> dict[tuple[int, int, float], int]:
+        """Merged guards per (source, target, reward): one per state pair unless the reward of
+        that pair differs by letter (a per-edge override, for instance)."""
+        out: dict[tuple[int, int, float], int] = {}
+        for q, (row, rewards) in enumerate(zip(self.delta, self.reward, strict=True)):
+            for letter, (t, r) in enumerate(zip(row, rewards, strict=True)):
+                out[q, t, r] = out.get((q, t, r), 0) | 1 << letter
+        return out

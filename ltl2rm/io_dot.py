@@ -102,10 +102,8 @@ def dfa_to_dot(dfa: DFA) -> pydot.Dot:
 def rm_edge_labels(rm: RewardMachine) -> dict[tuple[int, int], list[tuple[str, float]]]:
     """Per state pair, (guard formula, reward) for each reward its letters earn."""
     by_pair: dict[tuple[int, int], dict[float, int]] = {}
-    for q, (row, rewards) in enumerate(zip(rm.delta, rm.reward, strict=True)):
-        for letter, (t, r) in enumerate(zip(row, rewards, strict=True)):
-            guards = by_pair.setdefault((q, t), {})
-            guards[r] = guards.get(r, 0) | 1 << letter
+    for (q, t, r), g in rm.reward_edges().items():
+        by_pair.setdefault((q, t), {})[r] = g
     return {
         pair: [(guard_to_formula(g, rm.atoms), r) for r, g in sorted(guards.items())]
         for pair, guards in by_pair.items()

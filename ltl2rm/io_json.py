@@ -82,7 +82,7 @@ def to_json(obj: LDBA | DFA | RewardMachine, *, indent: int | None = 2) -> str:
         doc["status"] = [s.value for s in obj.status]
     else:
         doc["edges"] = [
-            _edge(Edge(s, t, g), obj.atoms, reward=r) for (s, t, r), g in _rm_edges(obj).items()
+            _edge(Edge(s, t, g), obj.atoms, reward=r) for (s, t, r), g in obj.reward_edges().items()
         ]
         doc["status"] = [s.value for s in obj.status]
         doc["distance"] = list(obj.distance)
@@ -99,15 +99,6 @@ def _edge(e: Edge, atoms: tuple[str, ...], reward: float | None = None) -> dict[
     }
     if reward is not None:
         out["reward"] = reward
-    return out
-
-
-def _rm_edges(rm: RewardMachine) -> dict[tuple[int, int, float], int]:
-    """Merged guards per (source, target, reward): one edge unless rewards differ by letter."""
-    out: dict[tuple[int, int, float], int] = {}
-    for q, (row, rewards) in enumerate(zip(rm.delta, rm.reward, strict=True)):
-        for letter, (t, r) in enumerate(zip(row, rewards, strict=True)):
-            out[q, t, r] = out.get((q, t, r), 0) | 1 << letter
     return out
 
 

@@ -13,6 +13,23 @@ from ltl2rm import ast
 
 ATOMS = ("a", "b", "area_y", "door open")
 
+
+def eval_guard(f: ast.Formula, true_atoms: set[str] | frozenset[str]) -> bool:
+    """Propositional value of a guard formula (only constants, atoms, ! & |), written from the
+    semantics and independent of ltl2rm.guards."""
+    match f:
+        case ast.Const(v):
+            return v
+        case ast.Atom(name):
+            return name in true_atoms
+        case ast.Not(x):
+            return not eval_guard(x, true_atoms)
+        case ast.And(x, y):
+            return eval_guard(x, true_atoms) and eval_guard(y, true_atoms)
+        case ast.Or(x, y):
+            return eval_guard(x, true_atoms) or eval_guard(y, true_atoms)
+    raise AssertionError(f"a guard formula contains {f!r}")
+
 _UNARY = (ast.Not, ast.Next, ast.Finally, ast.Globally)
 _BINARY = (
     ast.And, ast.Or, ast.Implies, ast.Equiv, ast.Xor,

@@ -8,25 +8,9 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from ltl2rm import ast
 from ltl2rm.guards import cover, guard_to_formula, guard_to_hoa, prime_implicants
 from ltl2rm.parser import parse
-
-
-def _eval(f: ast.Formula, true_atoms: frozenset[str]) -> bool:
-    """Propositional value of a guard formula (only constants, atoms, ! & |)."""
-    match f:
-        case ast.Const(v):
-            return v
-        case ast.Atom(name):
-            return name in true_atoms
-        case ast.Not(x):
-            return not _eval(x, true_atoms)
-        case ast.And(x, y):
-            return _eval(x, true_atoms) and _eval(y, true_atoms)
-        case ast.Or(x, y):
-            return _eval(x, true_atoms) or _eval(y, true_atoms)
-    raise AssertionError(f"a guard formula contains {f!r}")
+from tests.strategies import eval_guard
 
 
 def _eval_hoa(label: str, letter: int) -> bool:
@@ -60,7 +44,7 @@ def test_formula_admits_exactly_the_guard(case) -> None:
     guard, atoms = case
     f = parse(guard_to_formula(guard, atoms))
     for letter in range(1 << len(atoms)):
-        assert _eval(f, _labels(atoms, letter)) == bool(guard >> letter & 1), letter
+        assert eval_guard(f, _labels(atoms, letter)) == bool(guard >> letter & 1), letter
 
 
 @settings(max_examples=400, deadline=None)

@@ -8,7 +8,6 @@ import pydot
 import pytest
 from hypothesis import given, settings
 
-from ltl2rm import ast
 from ltl2rm.automata import DFA, LDBA, Edge, RewardConfig, RewardMachine, Status
 from ltl2rm.io_dot import (
     INSTALL_HINT,
@@ -18,7 +17,7 @@ from ltl2rm.io_dot import (
     to_dot,
 )
 from ltl2rm.parser import parse
-from tests.strategies import dfas, ldbas, reward_machines
+from tests.strategies import dfas, eval_guard, ldbas, reward_machines
 
 # pydot's DOT reader (used here only to read the drawings back) uses old pyparsing names.
 pytestmark = pytest.mark.filterwarnings("ignore:.*deprecated.*:DeprecationWarning")
@@ -45,25 +44,10 @@ def _all_nodes(g: pydot.Dot) -> dict[str, pydot.Node]:
 def _letters_of(text: str, atoms: tuple[str, ...]) -> int:
     """The guard a label formula denotes, evaluated on every letter (independent of guards.py)."""
     f = parse(text)
-
-    def ev(g, true) -> bool:
-        match g:
-            case ast.Const(v):
-                return v
-            case ast.Atom(name):
-                return name in true
-            case ast.Not(x):
-                return not ev(x, true)
-            case ast.And(x, y):
-                return ev(x, true) and ev(y, true)
-            case ast.Or(x, y):
-                return ev(x, true) or ev(y, true)
-        raise AssertionError(g)
-
     return sum(
         1 << letter
         for letter in range(1 << len(atoms))
-        if ev(f, {a for i, a in enumerate(atoms) if letter >> i & 1})
+        if eval_guard(f, {a for i, a in enumerate(atoms) if letter >> i & 1})
     )
 
 
