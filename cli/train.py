@@ -13,7 +13,9 @@ def add_parser(p: argparse.ArgumentParser) -> None:
                    help="algorithm (default from the config: fspo_m)")
     p.add_argument("--steps", type=int, help="env steps of the main run (baseline not included)")
     p.add_argument("--seed", type=int, help="random seed (default 0)")
-    p.add_argument("--envs", type=int, help="parallel env worker processes (default 2)")
+    p.add_argument("--envs", type=int, help="environments stepped in parallel (default 2)")
+    p.add_argument("--workers", type=int,
+                   help="env worker processes; each steps envs/workers envs (default 2)")
     p.add_argument("--out", help="run directory (default runs/<task>-<algo>-<seed>-<time>)")
     p.add_argument("--resume", action="store_true",
                    help="continue the run in --out from its last checkpoint")
@@ -43,7 +45,8 @@ def run(args: argparse.Namespace) -> int:
         cfg = load_config(args.config) if args.config else TrainConfig()
         changes = {"task": args.task}
         for flag, key in (("algo", "algo"), ("steps", "total_steps"), ("seed", "seed"),
-                          ("envs", "num_envs"), ("shaping", "shaping")):
+                          ("envs", "num_envs"), ("workers", "num_workers"),
+                          ("shaping", "shaping")):
             if getattr(args, flag) is not None:
                 changes[key] = getattr(args, flag)
         cfg = cfg.replace(**changes)
@@ -61,7 +64,7 @@ def run(args: argparse.Namespace) -> int:
         sys.stdout.flush()
 
     print(f"fspo train: {cfg.algo} on {cfg.task}, {cfg.total_steps} steps, seed {cfg.seed}, "
-          f"{cfg.num_envs} envs -> {out}")
+          f"{cfg.num_envs} envs in {min(cfg.num_workers, cfg.num_envs)} workers -> {out}")
     try:
         policy = train(cfg, out, baseline_ckpt=args.baseline, resume=args.resume,
                        vector=args.vector, log=log)

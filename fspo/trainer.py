@@ -49,6 +49,7 @@ from fspo.runs import (
     write_reward_machine,
     write_yaml,
 )
+from fspo.vector import WorkerVectorEnv
 
 EPISODE_COLUMNS = (
     "episode", "env", "global_step", "length", "return", "shaped_return", "cost",
@@ -118,6 +119,7 @@ def _env_kwargs(cfg: TrainConfig) -> dict[str, Any]:
         kwargs["stage_weight"] = cfg.stage_weight
     if cfg.shaping == "rm+distance":
         kwargs["distance_weight"] = cfg.distance_weight
+        kwargs["distance"] = cfg.distance
     return kwargs
 
 
@@ -134,11 +136,13 @@ def make_env(cfg: TrainConfig, index: int, render_mode: str | None = None) -> gy
 def make_vector_env(cfg: TrainConfig, vector: str = "async") -> gym.vector.VectorEnv:
     # SAME_STEP autoreset: the step that ends an episode returns the reset observation and
     # puts the true last one in info["final_obs"], so no stored transition is a reset step.
+    # "async": min(num_workers, num_envs) processes, each stepping its share of the envs per
+    # message (fspo.vector.WorkerVectorEnv); "sync": every env in this process.
     fns = [lambda i=i: make_env(cfg, i) for i in range(cfg.num_envs)]
     mode = gym.vector.AutoresetMode.SAME_STEP
-    if vector == "sync" or cfg.num_envs == 1:
+    if vector == "sync" or cfg.num_envs == 1 or cfg.num_workers == 1:
         return gym.vector.SyncVectorEnv(fns, autoreset_mode=mode)
-    return gym.vector.AsyncVectorEnv(fns, autoreset_mode=mode, context="fork")
+    return WorkerVectorEnv(fns, min(cfg.num_workers, cfg.num_envs), context="fork")
 
 
 def _info_array(info: dict, key: str, n: int, done: np.ndarray, default: float) -> np.ndarray:
