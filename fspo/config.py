@@ -26,7 +26,9 @@ class TrainConfig:
     env_id: str = "fspo/Arena-v0"
     algo: str = "fspo_m"
     shaping: str = "rm+distance"  # passed to the env; metrics always use raw info["rm_reward"]
-    distance_weight: float = 30.0  # k of the arena's "rm+distance" potential (README, arena)
+    distance_weight: float = 100.0  # k of the arena's "rm+distance" potential (README, arena)
+    # how that potential measures distance: "geodesic" (around obstacles) or "euclidean"
+    distance: str = "geodesic"
     # The RM part of the potential: "stages" = -stage_weight * stages left to acceptance,
     # "value" = V*(q) of the RM alone. V*(q) pre-pays each RM reward (progress is instant in the
     # RM alone), so a completed stage nets ~0, < 0 with the distance term; PPO with it never
@@ -39,7 +41,10 @@ class TrainConfig:
     shaping_gamma: float | None = 0.999
     seed: int = 0
     total_steps: int = 100_000  # env steps of this phase (the baseline has its own budget)
-    num_envs: int = 2
+    num_envs: int = 2  # environments stepped in parallel (rollout width)
+    # worker processes that step them with --vector async: each steps num_envs / num_workers
+    # envs per message (fspo.vector), amortising the pipe round trip over several env steps
+    num_workers: int = 2
     num_steps: int = 1024  # vector steps per rollout (batch = num_steps * num_envs)
     gamma: float = 0.99
     gae_lambda: float = 0.95
@@ -124,11 +129,14 @@ def validate(cfg: TrainConfig) -> list[str]:
         p.append(f"shaping {cfg.shaping!r} is not one of {', '.join(SHAPINGS)}")
     if cfg.cost_measure not in ("episode", "discounted"):
         p.append(f"cost_measure {cfg.cost_measure!r} must be 'episode' or 'discounted'")
+    if cfg.distance not in ("geodesic", "euclidean"):
+        p.append(f"distance {cfg.distance!r} must be 'geodesic' or 'euclidean'")
     if cfg.rm_potential not in ("stages", "value"):
         p.append(f"rm_potential {cfg.rm_potential!r} must be 'stages' or 'value'")
     if cfg.reward_step not in ("clip", "kl"):
         p.append(f"reward_step {cfg.reward_step!r} must be 'clip' (eq. 7) or 'kl' (eq. 6)")
-    for name in ("num_envs", "num_steps", "update_epochs", "num_minibatches", "checkpoint_every"):
+    for name in ("num_envs", "num_workers", "num_steps", "update_epochs", "num_minibatches",
+                 "checkpoint_every"):
         if getattr(cfg, name) < 1:
             p.append(f"{name} must be >= 1, got {getattr(cfg, name)}")
     for name in ("total_steps", "baseline_steps", "proj_iters"):

@@ -51,8 +51,8 @@ def test_observation_layout_and_spaces() -> None:
     assert obs.shape == (6 + spec.robot.num_rays + 2 * len(spec.regions) + n_rm,)
     assert obs.dtype == np.float32 and env.observation_space.contains(obs)
     assert obs[-n_rm:].tolist() == [1.0 if i == info["rm_state"] else 0.0 for i in range(n_rm)]
-    # x, y scaled to [-1, 1]: start (0.7, 0.7) in a 4 m arena
-    assert obs[0] == pytest.approx(2 * 0.7 / 4 - 1) and obs[1] == pytest.approx(2 * 0.7 / 4 - 1)
+    # x, y scaled to [-1, 1]: start (0.7, 0.7) in a 5 m arena
+    assert obs[0] == pytest.approx(2 * 0.7 / 5 - 1) and obs[1] == pytest.approx(2 * 0.7 / 5 - 1)
     assert obs[2] == pytest.approx(1.0) and obs[3] == pytest.approx(0.0)  # heading 0
     assert env.action_space.shape == (2,)
     for _ in range(20):

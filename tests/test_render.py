@@ -46,7 +46,7 @@ def test_colours_where_the_spec_puts_them() -> None:
         px, py = painter.px(x, y)
         return tuple(int(v) for v in img[int(py), int(px)])
 
-    o1 = spec.obstacles[0]
+    o1 = next(o for o in spec.obstacles if o.shape == "cylinder")
     assert pixel(o1.cx, o1.cy) == OBSTACLE
     # just outside the obstacle, within d_safe: the halo colour, not the floor
     assert pixel(o1.cx + o1.radius + 0.1, o1.cy) not in (BG, OBSTACLE)

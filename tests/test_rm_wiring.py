@@ -18,8 +18,8 @@ CASE2 = str(ROOT / "tasks" / "case2.yaml")
 STOP = np.zeros(2, dtype=np.float32)
 
 # case2 region centres and free points between them (checked free of obstacles by the spec)
-B, Y, G = (3.2, 0.8), (2.7, 3.2), (0.8, 3.1)
-FREE = (2.2, 1.8)
+B, Y, G = (4.2, 0.9), (3.9, 4.1), (0.9, 4.1)
+FREE = (2.0, 1.6)
 
 
 def teleport_step(env: gym.Env, xy: tuple[float, float]):
@@ -62,8 +62,8 @@ def test_case2_wrong_order_violates(order) -> None:
     steps = drive(env, [FREE, *order])
     r, term, info = steps[-1]
     assert term and info["violation"] and not info["is_success"]
-    # the default violation reward: r0 * max_steps = -1 * 400
-    assert r == -400.0
+    # the default violation reward: r0 * max_steps = -1 * 500
+    assert r == -500.0
     env.close()
 
 
@@ -125,14 +125,14 @@ def test_shaping_telescopes_to_minus_phi0_on_acceptance() -> None:
     """With Phi = 0 at the terminal state, sum_t gamma^t F_t = -Phi(s_0), Phi(s_0) by hand."""
     gamma, k = 0.95, 10.0
     env = gym.make("fspo/Arena-v0", task=CASE2, shaping="rm+distance", gamma=gamma,
-                   distance_weight=k)
+                   distance_weight=k, distance="euclidean")
     env.reset(seed=0)
     v2 = 100.0
     v1 = 20.0 + gamma * v2
     v0 = 20.0 + gamma * v1
     start = (0.7, 0.7)
     d_b = math.hypot(B[0] - start[0], B[1] - start[1]) - 0.35  # to b's circle
-    phi0 = v0 - k * d_b / math.hypot(4.0, 4.0)
+    phi0 = v0 - k * d_b / math.hypot(5.0, 5.0)
     total, t, info = discounted_shaping(env, [FREE, (2.0, 0.8), B, FREE, Y, (1.5, 3.6), G], gamma)
     assert info["is_success"] and t == 7
     assert total == pytest.approx(-phi0)
@@ -142,7 +142,7 @@ def test_shaping_telescopes_to_minus_phi0_on_acceptance() -> None:
 def test_shaping_telescopes_on_truncation(tmp_path: Path) -> None:
     """Truncated episode: sum_t gamma^t F_t = gamma^T Phi(s_T) - Phi(s_0), with a hand-built RM
     (independent of ltl2rm): q0 --b--> q1 --y--> q2 (done), rewards 5 and 7, else -1."""
-    text = (ROOT / "tasks" / "case2.yaml").read_text().replace("max_steps: 400", "max_steps: 4")
+    text = (ROOT / "tasks" / "case2.yaml").read_text().replace("max_steps: 500", "max_steps: 4")
     p = tmp_path / "short.yaml"
     p.write_text(text)
     atoms = ("b", "y")  # letters: 0 = {}, 1 = {b}, 2 = {y}, 3 = {b, y}

@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 
-from fspo.arena.spec import Circle, Rect, TaskSpec, _box_corners
+from fspo.arena.spec import Circle, Cost, Rect, TaskSpec, _box_corners
 
 _BIG = 1e9
 
@@ -181,3 +181,79 @@ def distance_to_area(area: Circle | Rect, x: float, y: float) -> float:
         return max(0.0, math.hypot(x - area.cx, y - area.cy) - area.r)
     qx, qy = abs(x - area.cx) - area.w / 2, abs(y - area.cy) - area.h / 2
     return math.hypot(max(qx, 0.0), max(qy, 0.0))
+
+
+class DistanceField:
+    """Geodesic distance to a region around the obstacles, on a grid, interpolated bilinearly.
+
+    The Euclidean distance to a target region ignores what lies between: in case2 it pointed
+    the robot from b straight into the wall-mounted box between b and y, a local minimum where
+    reward-only PPO sat for the rest of each episode. Here the distance is the length of the
+    shortest grid path (8-neighbour moves) from each cell to a cell inside `area`, through
+    cells the robot's body can occupy (surface distance d > -`resolution`), each step's length
+    weighted by 1 + `halo_weight` * c(d) / c_max with the task's cost c: paths keep their
+    distance from obstacles where they can, so the potential's gradient leads around obstacles
+    and away from their d_safe halos. Cells with no path (enclosed pockets) take the largest
+    finite value. Computed by vectorised relaxation sweeps (a Bellman-Ford fixed point): ~0.1 s
+    for a 5 m arena at 5 cm.
+    """
+
+    def __init__(
+        self,
+        geometry: Geometry,
+        area: Circle | Rect,
+        cost: Cost,
+        resolution: float = 0.05,
+        halo_weight: float = 4.0,
+    ) -> None:
+        self.resolution = res = resolution
+        nx = max(2, round(geometry.width / res))
+        ny = max(2, round(geometry.height / res))
+        xs = (np.arange(nx) + 0.5) * (geometry.width / nx)
+        ys = (np.arange(ny) + 0.5) * (geometry.height / ny)
+        self._sx, self._sy = nx / geometry.width, ny / geometry.height
+        gx, gy = np.meshgrid(xs, ys, indexing="ij")
+        d = geometry.center_clearance(np.stack((gx, gy), -1)) - geometry.radius
+        open_ = d > -res
+        z = np.clip(cost.sharpness * (d - cost.d_safe), -700.0, 700.0)
+        c = np.where(d <= cost.d_safe, 1.0, 1.0 / (1.0 + np.exp(z)))  # c(d) / c_max
+        w = np.where(open_, 1.0 + halo_weight * c, np.inf)
+        f = np.where(open_ & inside_np(area, gx, gy), 0.0, np.inf)
+        if not np.isfinite(f).any():  # the region has no reachable cell: fall back to its centre
+            i = min(nx - 1, max(0, int(area.cx * self._sx)))
+            j = min(ny - 1, max(0, int(area.cy * self._sy)))
+            f[i, j] = 0.0
+        hx, hy = geometry.width / nx, geometry.height / ny
+        moves = [
+            (di, dj, math.hypot(di * hx, dj * hy))
+            for di in (-1, 0, 1)
+            for dj in (-1, 0, 1)
+            if di or dj
+        ]
+        pad_w = np.pad(w, 1, constant_values=np.inf)
+        for _ in range(4 * (nx + ny) * 4):
+            pad_f = np.pad(f, 1, constant_values=np.inf)
+            best = f
+            for di, dj, step in moves:
+                nf = pad_f[1 + di : 1 + di + nx, 1 + dj : 1 + dj + ny]
+                nw = pad_w[1 + di : 1 + di + nx, 1 + dj : 1 + dj + ny]
+                best = np.minimum(best, nf + step * 0.5 * (w + nw))
+            if np.array_equal(best, f):
+                break
+            f = best
+        finite = np.isfinite(f)
+        f[~finite] = f[finite].max()
+        self.values = f
+        self._nx, self._ny = nx, ny
+
+    def __call__(self, x: float, y: float) -> float:
+        """Bilinear interpolation of the field at (x, y); clamped to the grid's cell centres."""
+        u = min(max(x * self._sx - 0.5, 0.0), self._nx - 1.0)
+        v = min(max(y * self._sy - 0.5, 0.0), self._ny - 1.0)
+        i, j = min(int(u), self._nx - 2), min(int(v), self._ny - 2)
+        a, b = u - i, v - j
+        f = self.values
+        return float(
+            (1 - a) * ((1 - b) * f[i, j] + b * f[i, j + 1])
+            + a * ((1 - b) * f[i + 1, j] + b * f[i + 1, j + 1])
+        )

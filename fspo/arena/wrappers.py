@@ -12,7 +12,11 @@ discounted sum of F telescopes to gamma^T Phi(s_T) - Phi(s_0).
                  gamma, by value iteration over the letters the arena can produce (the RM
                  shaping of Icarte et al., JAIR 2022, Sec. 5; Camacho et al., IJCAI 2019).
   "rm+distance": Phi(s) = V*(q) - k * dist(robot, nearest region on a progress edge out of q)
-                 / arena diagonal, with k = `distance_weight`.
+                 / arena diagonal, with k = `distance_weight`. `distance="geodesic"` (default)
+                 measures dist along the shortest path around the obstacles, its steps
+                 weighted up near them (`fspo.arena.geometry.DistanceField`); "euclidean" is
+                 the straight-line distance, which leads into obstacles that stand between
+                 two regions.
 """
 
 from __future__ import annotations
@@ -22,10 +26,11 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
-from fspo.arena.geometry import distance_to_area
+from fspo.arena.geometry import DistanceField, distance_to_area
 from ltl2rm.automata import RewardMachine, Status, labels_of, letter_of
 
 SHAPINGS = ("none", "rm", "rm+distance")
+DISTANCES = ("geodesic", "euclidean")
 
 
 def rm_values(
@@ -85,8 +90,11 @@ class RewardMachineWrapper(gym.Wrapper):
         distance_weight: float = 10.0,
         rm_potential: str = "value",
         stage_weight: float = 20.0,
+        distance: str = "geodesic",
     ) -> None:
         super().__init__(env)
+        if distance not in DISTANCES:
+            raise ValueError(f"distance must be one of {DISTANCES}, got {distance!r}")
         if shaping not in SHAPINGS:
             raise ValueError(f"shaping must be one of {SHAPINGS}, got {shaping!r}")
         if rm_potential not in ("value", "stages"):
@@ -123,6 +131,11 @@ class RewardMachineWrapper(gym.Wrapper):
             # stage 2 of delivery / case2. Stages left keep every completed stage positive.
             self.values = tuple(0.0 if d is None else -stage_weight * d for d in rm.distance)
         self._targets = progress_targets(rm, letters)
+        # one geodesic field per region that some progress edge asks for
+        self._fields: dict[str, DistanceField] = {}
+        if shaping == "rm+distance" and distance == "geodesic" and task is not None:
+            for name in sorted({a for ts in self._targets for ls in ts for a in ls}):
+                self._fields[name] = DistanceField(arena.geometry, self._areas[name], task.cost)
         self._q = rm.initial
         self._phi = 0.0
         # labels -> (rm.step(q, labels) for each q): the arena yields few distinct label sets
@@ -134,10 +147,14 @@ class RewardMachineWrapper(gym.Wrapper):
         phi = self.values[q]
         if self.shaping == "rm+distance" and position is not None and self._targets[q]:
             x, y = position[0], position[1]
-            d = min(
-                max((distance_to_area(self._areas[a], x, y) for a in ls), default=0.0)
-                for ls in self._targets[q]
-            )
+            if self._fields:
+                d = min(max((self._fields[a](x, y) for a in ls), default=0.0)
+                        for ls in self._targets[q])
+            else:
+                d = min(
+                    max((distance_to_area(self._areas[a], x, y) for a in ls), default=0.0)
+                    for ls in self._targets[q]
+                )
             phi -= self.distance_weight * d / self._diag
         return phi
 
@@ -182,6 +199,7 @@ def make_arena(
     distance_weight: float = 10.0,
     rm_potential: str = "value",
     stage_weight: float = 20.0,
+    distance: str = "geodesic",
     rm: RewardMachine | None = None,
     render_size: int = 400,
 ) -> gym.Env:
@@ -198,4 +216,4 @@ def make_arena(
         raise ValueError(f"reward machine atoms {sorted(missing)} name no region of the task")
     return RewardMachineWrapper(env, rm, shaping=shaping, gamma=gamma,
                                 distance_weight=distance_weight, rm_potential=rm_potential,
-                                stage_weight=stage_weight)
+                                stage_weight=stage_weight, distance=distance)

@@ -1,0 +1,95 @@
+"""The geodesic distance field of the rm+distance shaping (`fspo.arena.geometry.DistanceField`)
+against distances worked out by hand: straight lines in an empty arena, the two-segment path
+around a wall's end, and the halo weighting that makes paths near obstacles longer."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import gymnasium as gym
+import pytest
+
+import fspo  # noqa: F401
+from fspo.arena.geometry import DistanceField, Geometry
+from fspo.arena.spec import load_task
+
+# 8-neighbour grid paths overestimate a straight line by at most 1 / cos(22.5 deg) - 1 = 8.2 %
+GRID = 1.0 / math.cos(math.pi / 8)
+
+OPEN = """\
+arena: {size: [4.0, 2.0]}
+robot: {radius: 0.15, start: {position: [3.5, 1.0]}}
+regions:
+  a: {shape: circle, center: [0.5, 1.0], radius: 0.2, color: blue}
+task: {formula: "F a"}
+cost: {d_safe: 0.2}
+"""
+
+# a wall from the bottom to y = 1.5 at x = 2; the way from right to left goes over its end
+WALL = OPEN.replace(
+    "regions:",
+    """obstacles:
+  - {name: w, shape: box, center: [2.0, 0.75], size: [0.2, 1.5]}
+regions:""",
+).replace("size: [4.0, 2.0]", "size: [4.0, 3.0]")
+
+
+def field(tmp_path: Path, text: str, **kw) -> tuple[DistanceField, object]:
+    p = tmp_path / "t.yaml"
+    p.write_text(text)
+    spec = load_task(p)
+    region = spec.region("a")
+    return DistanceField(Geometry(spec), region.area, spec.cost, **kw), region.area
+
+
+def test_zero_inside_the_region_and_straight_lines_in_the_open(tmp_path: Path) -> None:
+    f, a = field(tmp_path, OPEN, halo_weight=0.0)
+    assert f(0.5, 1.0) == pytest.approx(0.0, abs=1e-9)
+    for x, y in [(3.5, 1.0), (2.0, 1.0), (1.5, 1.6), (3.0, 0.5)]:
+        euclid = math.hypot(x - a.cx, y - a.cy) - a.r
+        # between the exact distance and the grid's 8 % overestimate, a cell either way
+        assert euclid - 0.05 <= f(x, y) <= GRID * euclid + 0.07
+
+
+def test_the_way_round_a_wall(tmp_path: Path) -> None:
+    """From (3.5, 0.5) to the circle at (0.5, 1.0): the body (radius 0.15) must clear the
+    wall's top corners (1.9, 1.5) and (2.1, 1.5), so the shortest path runs via (2.1, 1.65)
+    and (1.9, 1.65): two segments and 0.2 m along the top."""
+    f, a = field(tmp_path, WALL, halo_weight=0.0)
+    x, y = 3.5, 0.5
+    by_hand = math.hypot(x - 2.1, y - 1.65) + 0.2 + math.hypot(1.9 - a.cx, 1.65 - a.cy) - a.r
+    euclid = math.hypot(x - a.cx, y - a.cy) - a.r
+    assert by_hand > euclid + 0.5  # the wall matters
+    assert by_hand - 0.1 <= f(x, y) <= GRID * by_hand + 0.1
+
+
+def test_the_halo_weighting_lengthens_paths_near_obstacles(tmp_path: Path) -> None:
+    f0, _ = field(tmp_path, WALL, halo_weight=0.0)
+    f4, _ = field(tmp_path, WALL, halo_weight=4.0)
+    # in the open, far from every surface, the weighting changes almost nothing
+    assert f4(1.0, 2.3) == pytest.approx(f0(1.0, 2.3), rel=0.1)
+    # around the wall, every path passes within d_safe + ~0.1 m of its end: clearly longer
+    assert f4(3.5, 0.5) > f0(3.5, 0.5) + 0.3
+    # and never shorter anywhere
+    assert (f4.values >= f0.values - 1e-9).all()
+
+
+def test_shaping_pays_for_going_round_not_into_the_wall(tmp_path: Path) -> None:
+    """With the geodesic potential, stepping toward the wall (the straight line to the
+    target) earns less shaping than stepping up toward its end; Euclidean says the opposite."""
+    p = tmp_path / "t.yaml"
+    p.write_text(WALL)
+    out = {}
+    for distance in ("geodesic", "euclidean"):
+        env = gym.make("fspo/Arena-v0", task=str(p), shaping="rm+distance", distance=distance)
+        env.reset(seed=0)
+        phi = env.get_wrapper_attr("potential")
+        q = env.get_wrapper_attr("rm").initial
+        here = phi(q, (2.6, 0.5), False)
+        toward_wall = phi(q, (2.4, 0.5), False) - here  # straight at the target, into the wall
+        up = phi(q, (2.6, 0.7), False) - here  # toward the wall's end
+        out[distance] = (toward_wall, up)
+        env.close()
+    assert out["geodesic"][1] > out["geodesic"][0]
+    assert out["euclidean"][0] > out["euclidean"][1]
