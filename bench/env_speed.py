@@ -4,7 +4,9 @@
 
 Reports: the plain loop (same bodies, same sub-steps: motor command + stepSimulation only),
 the unwrapped ArenaEnv, the registered env (RM wrapper and gymnasium's checkers), each with
-resets; AsyncVectorEnv with 1 and 2 workers; resident memory of a worker process.
+resets; AsyncVectorEnv with 1 and 2 workers; fspo.vector.WorkerVectorEnv with 2 workers of
+4 envs each (one pipe round trip per 4 env steps, what `fspo train` uses); resident memory of a
+worker process.
 Targets: >= 3,000 steps/s on one core, >= 60 % of the plain loop, 2 workers >= 1.6x one,
 < 200 MB per environment.
 """
@@ -23,6 +25,7 @@ import fspo  # noqa: F401
 from fspo.arena.env import ArenaEnv
 from fspo.arena.spec import load_task
 from fspo.arena.world import World
+from fspo.vector import WorkerVectorEnv
 
 
 def plain_stepper(task: str):
@@ -105,6 +108,22 @@ def vector_loop(task: str, workers: int, steps: int) -> tuple[float, list[float]
     return n * workers / dt, mem
 
 
+def worker_loop(task: str, workers: int, per_worker: int, steps: int) -> float:
+    venv = WorkerVectorEnv(
+        [lambda: gym.make("fspo/Arena-v0", task=task) for _ in range(workers * per_worker)],
+        workers)
+    venv.reset(seed=0)
+    venv.action_space.seed(0)
+    n = steps // venv.num_envs
+    acts = [venv.action_space.sample() for _ in range(n)]
+    t = time.perf_counter()
+    for a in acts:
+        venv.step(a)
+    dt = time.perf_counter() - t
+    venv.close()
+    return n * venv.num_envs / dt
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--task", default="tasks/case2.yaml")
@@ -129,6 +148,8 @@ def main() -> None:
     print(f"AsyncVectorEnv 1 worker  {one:8.0f} steps/s  (worker RSS {mem1[0]:.0f} MB)")
     print(f"AsyncVectorEnv 2 workers {two:8.0f} steps/s  {two / one:4.2f}x one worker "
           f"(worker RSS {', '.join(f'{m:.0f}' for m in mem2)} MB)")
+    many = worker_loop(args.task, 2, 4, args.steps)
+    print(f"WorkerVectorEnv 2 x 4    {many:8.0f} steps/s  {many / one:4.2f}x one async worker")
 
 
 if __name__ == "__main__":

@@ -67,13 +67,15 @@ def steps_to_rate(episodes: list[dict[str, str]], key: str, rate: float, window:
     return None
 
 
-def run_one(task: str, algo: str, seed: int, steps: int, baseline_steps: int, envs: int,
-            out: Path, window: int, baseline: Path | None = None) -> dict:
+def run_one(task: str, algo: str, seed: int, steps: int, baseline_steps: int, envs: int | None,
+            out: Path, window: int, baseline: Path | None = None, vector: str = "async") -> dict:
     cfg = out.with_suffix(".yaml")
     cfg.parent.mkdir(parents=True, exist_ok=True)
     cfg.write_text(f"baseline_steps: {baseline_steps}\n")
     cmd = [sys.executable, "-m", "cli.main", "train", task, "--algo", algo, "--seed", str(seed),
-           "--steps", str(steps), "--envs", str(envs), "--out", str(out), "--config", str(cfg)]
+           "--steps", str(steps), "--out", str(out), "--config", str(cfg), "--vector", vector]
+    if envs is not None:
+        cmd += ["--envs", str(envs)]
     if baseline is not None and algo in ("fspo_m", "fspo_n"):
         cmd += ["--baseline", str(baseline / "policy.pt")]
     t0 = time.perf_counter()
@@ -126,7 +128,10 @@ def main() -> int:
     ap.add_argument("--steps", type=int, default=700_000, help="main-phase env steps")
     ap.add_argument("--baseline-steps", type=int, default=300_000,
                     help="baseline env steps (FSPO only; counted in the 1M budget)")
-    ap.add_argument("--envs", type=int, default=2)
+    ap.add_argument("--envs", type=int, default=None, help="envs (default: the config's)")
+    ap.add_argument("--vector", choices=["async", "sync"], default="async",
+                    help="sync: all envs in the trainer process (one core; to run two seeds "
+                         "side by side on two cores)")
     ap.add_argument("--window", type=int, default=100, help="episodes of the moving rates")
     ap.add_argument("--out", default="runs/bench")
     ap.add_argument("--json", default=None, help="write the results here as JSON")
@@ -139,7 +144,7 @@ def main() -> int:
             out = Path(args.out) / f"{Path(args.task).stem}-{algo}-{seed}-{time.strftime('%H%M%S')}"
             steps = args.steps if algo in ("fspo_m", "fspo_n") else args.steps + args.baseline_steps
             r = run_one(args.task, algo, seed, steps, args.baseline_steps, args.envs, out,
-                        args.window, args.baseline)
+                        args.window, args.baseline, args.vector)
             results.append(r)
             print(json.dumps(r), flush=True)
     if args.json:

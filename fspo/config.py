@@ -29,6 +29,8 @@ class TrainConfig:
     distance_weight: float = 100.0  # k of the arena's "rm+distance" potential (README, arena)
     # how that potential measures distance: "geodesic" (around obstacles) or "euclidean"
     distance: str = "geodesic"
+    # observe the direction and length of the geodesic way to go (RewardMachineWrapper guide)
+    guide: bool = True
     # The RM part of the potential: "stages" = -stage_weight * stages left to acceptance,
     # "value" = V*(q) of the RM alone. V*(q) pre-pays each RM reward (progress is instant in the
     # RM alone), so a completed stage nets ~0, < 0 with the distance term; PPO with it never
@@ -41,11 +43,12 @@ class TrainConfig:
     shaping_gamma: float | None = 0.999
     seed: int = 0
     total_steps: int = 100_000  # env steps of this phase (the baseline has its own budget)
-    num_envs: int = 2  # environments stepped in parallel (rollout width)
+    num_envs: int = 8  # environments stepped in parallel (rollout width)
     # worker processes that step them with --vector async: each steps num_envs / num_workers
     # envs per message (fspo.vector), amortising the pipe round trip over several env steps
+    # (FSPO_M on case2, 2 workers: 1 env each 855 env steps/s, 4 each 1,272, 8 in all 1,966)
     num_workers: int = 2
-    num_steps: int = 1024  # vector steps per rollout (batch = num_steps * num_envs)
+    num_steps: int = 256  # vector steps per rollout (batch = num_steps * num_envs)
     gamma: float = 0.99
     gae_lambda: float = 0.95
     # Networks (Sec. III: Gaussian policy; critics for R, C, D).
@@ -77,7 +80,9 @@ class TrainConfig:
     # cost.limit, see the arena README), "discounted" = sum_t gamma^t c_t (the paper's J^C)
     cost_measure: str = "episode"
     # Multipliers (eqs. 18-21). The algo suffix picks the rule: _m manual, _n learned.
-    # The violation J - h enters them divided by max(h, 1) (trainer.limit_scale).
+    # The violation J - h enters them divided by max(h, 1) (trainer.limit_scale) and clipped to
+    # [-violation_clip, violation_clip] (0 = no clip; trainer.relative_violation says why).
+    violation_clip: float = 1.0
     nu_init: float = 1.0
     mu_init: float = 1.0
     eta_nu: float = 0.05
@@ -155,6 +160,8 @@ def validate(cfg: TrainConfig) -> list[str]:
         p.append(f"shaping_gamma must be in (0, 1), got {cfg.shaping_gamma}")
     if cfg.h_c is not None and cfg.h_c < 0:
         p.append(f"h_c must be >= 0, got {cfg.h_c}")
+    if cfg.violation_clip < 0:
+        p.append(f"violation_clip must be >= 0 (0 = no clip), got {cfg.violation_clip}")
     for name in ("nu_init", "mu_init", "lambda_init"):
         if getattr(cfg, name) < 0:
             p.append(f"{name} must be >= 0 (a multiplier), got {getattr(cfg, name)}")
@@ -237,6 +244,17 @@ def load_config(path: str | Path, base: TrainConfig | None = None) -> TrainConfi
         raise ConfigError(f"{path}: a training config must be a mapping of keys to values")
     lines = {k.value: k.start_mark.line + 1 for k, _ in node.value}
     return config_from_mapping(data, str(path), lines, base)
+
+
+# Fields added after runs were first recorded, with the values those runs trained with: a run's
+# config.yaml / checkpoint without them is read back as it was trained (same observation
+# shape, same shaping), not with today's defaults.
+RECORDED_BEFORE = {"distance": "euclidean", "guide": False, "violation_clip": 0.0}
+
+
+def config_from_record(data: dict[str, Any], where: str = "config") -> TrainConfig:
+    """The TrainConfig a run was trained with, from its recorded mapping (see RECORDED_BEFORE)."""
+    return config_from_mapping({**RECORDED_BEFORE, **data}, where)
 
 
 DEFAULT_COST_LIMIT = 25.0

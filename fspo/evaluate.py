@@ -16,7 +16,7 @@ import gymnasium as gym
 import numpy as np
 import torch
 
-from fspo.config import TrainConfig, config_from_mapping
+from fspo.config import TrainConfig, config_from_record
 from fspo.networks import Policy
 from fspo.runs import load_checkpoint
 from fspo.trainer import episode_seed, make_env, policy_from_state
@@ -48,7 +48,7 @@ def act(policy: Policy, obs: np.ndarray, low: np.ndarray | None = None,
 def load_policy(path: str | Path) -> LoadedPolicy:
     """The policy of a run directory or checkpoint file (CheckpointError if unusable)."""
     st = load_checkpoint(path)
-    cfg = config_from_mapping(dict(st["config"]), where=str(path))
+    cfg = config_from_record(dict(st["config"]), where=str(path))
     return LoadedPolicy(policy_from_state(st, str(path)), cfg,
                         np.asarray(st.get("act_low", [-1.0] * st["act_dim"]), np.float64),
                         np.asarray(st.get("act_high", [1.0] * st["act_dim"]), np.float64),

@@ -113,7 +113,8 @@ def _env_kwargs(cfg: TrainConfig) -> dict[str, Any]:
     if not cfg.task:
         return {}
     g = cfg.gamma if cfg.shaping_gamma is None else cfg.shaping_gamma
-    kwargs: dict[str, Any] = {"task": cfg.task, "shaping": cfg.shaping, "gamma": g}
+    kwargs: dict[str, Any] = {"task": cfg.task, "shaping": cfg.shaping, "gamma": g,
+                              "guide": cfg.guide}
     if cfg.shaping != "none":
         kwargs["rm_potential"] = cfg.rm_potential
         kwargs["stage_weight"] = cfg.stage_weight
@@ -172,8 +173,17 @@ def limit_scale(limit: float) -> float:
     return max(abs(limit), 1.0)
 
 
-def relative_violation(j: float, limit: float) -> float:
-    return (j - limit) / limit_scale(limit)
+def relative_violation(j: float, limit: float, clip: float | None = None) -> float:
+    """(J - h) / max(h, 1), clipped to [-clip, clip] when `clip` is set.
+
+    Unclipped, a violation can be many times the limit (case2's first FSPO updates: J^C ~ 4 h)
+    while a satisfied constraint gives at most -1: mu climbed to ~14 in 60 updates and then
+    needed ~700 updates to come back down, all the while pushing the cost below a limit it
+    already met; with the policy's entropy squeezed out, task completion collapsed at ~600k
+    steps (case2, seed 1). Clipped at 1, the multipliers rise and fall at the same pace.
+    """
+    v = (j - limit) / limit_scale(limit)
+    return v if not clip else max(-clip, min(clip, v))
 
 
 # ---------------------------------------------------------------------------------------------
@@ -262,6 +272,7 @@ class Trainer:
         self.j_d: float | None = None
         self.acc = EpisodeAcc.zeros(cfg.num_envs)
         self.recent: deque[tuple[bool, bool]] = deque(maxlen=cfg.final_window)
+        self._last_ep: tuple[float, float] | None = None  # (return, cost) shown when none ended
         self.all_success = 0
         self.all_safe = 0
         self.rollout = Rollout(cfg.num_steps, cfg.num_envs, self.obs_dim, self.act_dim)
@@ -565,7 +576,8 @@ class Trainer:
                 self.j_d = float(ro.values[..., 2].mean()) * s_d
         m: dict[str, float] = {"J_C": self.j_c, "J_D": self.j_d, "div_mean": float(ro.div.mean())}
         if cfg.algo == "ppo_lag":  # RCPO: lambda by projected ascent, before the policy step
-            self.lam = max(0.0, self.lam + cfg.lambda_lr * relative_violation(self.j_c, cfg.h_c))
+            self.lam = max(0.0, self.lam + cfg.lambda_lr * relative_violation(
+                self.j_c, cfg.h_c, cfg.violation_clip))
         m.update(self.reward_step(b))  # -> theta_{k+1/3}
         m["proj_d_kl"] = m["proj_c_kl"] = m["D_hat"] = m["C_hat"] = math.nan
         if cfg.uses_baseline:  # step 2 -> theta_{k+2/3}, then nu (lines 6-7)
@@ -578,14 +590,14 @@ class Trainer:
             m["proj_d_kl"], m["D_hat"] = self.projection(
                 b, self.proj_d_opt, b.adv_d, self.j_d / s_d, cfg.beta / s_d, cfg.h_d / s_d,
                 self.nu.value, baseline_dist=b_dist, div_old=ro.div.reshape(-1), div_scale=s_d)
-            self.nu.update(self.j_d / limit_scale(cfg.h_d), cfg.h_d / limit_scale(cfg.h_d))
+            self.nu.update(relative_violation(self.j_d, cfg.h_d, cfg.violation_clip), 0.0)
         if cfg.algo in ("fspo_m", "fspo_n", "spo_m", "spo_n"):  # step 3 -> theta_{k+1}, then mu
             # eq. 17 divided by s_c > 0, as above; J^C is per episode (cost_measure="episode")
             # or discounted, its limit in the same unit
             m["proj_c_kl"], m["C_hat"] = self.projection(
                 b, self.proj_c_opt, b.adv_c, self.j_c / s_c, cfg.eta / s_c, cfg.h_c / s_c,
                 self.mu.value)
-            self.mu.update(self.j_c / limit_scale(cfg.h_c), cfg.h_c / limit_scale(cfg.h_c))
+            self.mu.update(relative_violation(self.j_c, cfg.h_c, cfg.violation_clip), 0.0)
         m["nu"], m["mu"], m["lambda"] = self.nu.value, self.mu.value, self.lam
         self.update_idx += 1
         return m
@@ -669,17 +681,27 @@ class Trainer:
     def _progress(self, r: dict[str, Any], phase: str) -> str:
         fin = self.final_rates()
         head = f"[{phase}] " if phase else ""
+        if not math.isnan(r["return"]):  # else no episode ended in this rollout: the last one
+            self._last_ep = (r["return"], r["cost"])
+        ret, cost = (f"{v:8.2f}" for v in self._last_ep) if self._last_ep else ("       -",) * 2
+        algo, parts = self.cfg.algo, []
+        if self.cfg.uses_baseline:
+            parts.append(f"nu {r['nu']:.3f}")
+        if algo not in ("ppo", "ppo_lag"):
+            parts.append(f"mu {r['mu']:.3f}")
+        if algo == "ppo_lag":
+            parts.append(f"lambda {r['lambda']:.3f}")
+        mults = " | " + " ".join(parts) if parts else ""
         return (f"{head}step {r['global_step']:>8d}/{self.cfg.total_steps} | {r['sps']:6.0f} sps | "
-                f"ep {self.episodes:5d} | return {r['return']:8.2f} cost {r['cost']:8.2f} | "
+                f"ep {self.episodes:5d} | return {ret} cost {cost} | "
                 f"complete {fin['completion_rate']:6.1%} safe {fin['safety_rate']:6.1%} "
-                f"(last {fin['episodes']}) | nu {r['nu']:.3f} mu {r['mu']:.3f}"
-                + (f" lambda {r['lambda']:.3f}" if self.cfg.algo == "ppo_lag" else ""))
+                f"(last {fin['episodes']})" + mults)
 
     def final_rates(self) -> dict[str, float]:
         """Completion and safety over the last `final_window` training episodes."""
         n = len(self.recent)
         if n == 0:
-            return {"completion_rate": math.nan, "safety_rate": math.nan, "episodes": 0}
+            return {"completion_rate": 0.0, "safety_rate": 0.0, "episodes": 0}
         return {"completion_rate": sum(s for s, _ in self.recent) / n,
                 "safety_rate": sum(f for _, f in self.recent) / n, "episodes": n}
 

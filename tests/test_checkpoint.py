@@ -118,3 +118,17 @@ def test_mismatched_baseline_names_both_shapes(tmp_path):
     with pytest.raises(TrainError, match=r"\(7,\).*\(3,\).*\(5,\).*\(2,\)"):
         Trainer(toy_config(algo="fspo_m"), tmp_path, baseline=bad, init_policy=bad,
                 vector="sync", log=quiet)
+
+
+def test_a_recorded_config_without_new_fields_reads_back_as_trained() -> None:
+    """Runs recorded before `distance` and `guide` existed trained with Euclidean shaping and
+    no guide in the observation; reading their config must not switch them to today's
+    defaults (the policy would see a longer observation than it was trained on)."""
+    from fspo.config import TrainConfig, config_from_record
+
+    old = TrainConfig().to_dict()
+    del old["distance"], old["guide"]
+    cfg = config_from_record(old)
+    assert cfg.distance == "euclidean" and cfg.guide is False
+    assert TrainConfig().guide is True and TrainConfig().distance == "geodesic"
+    assert config_from_record(TrainConfig().to_dict()) == TrainConfig()

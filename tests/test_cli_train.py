@@ -30,7 +30,14 @@ def test_train_eval_plot(tmp_path, tiny_config, capsys):
                "--out", str(out), "--config", tiny_config, "--vector", "sync"])
     assert rc == 0
     text = capsys.readouterr().out
-    assert "step" in text and "sps" in text and "nu" in text and "mu" in text
+    assert "step" in text and "sps" in text and "nan" not in text
+    lines = [ln for ln in text.splitlines() if " sps " in ln]
+    base = [ln for ln in lines if ln.startswith("[baseline ppo]")]
+    main_ = [ln for ln in lines if ln.startswith("[fspo_m]")]
+    assert base and main_
+    # the baseline's line shows no multiplier; FSPO's shows nu (step 2) and mu (step 3)
+    assert not any(" nu " in ln or " mu " in ln for ln in base)
+    assert all(" nu " in ln and " mu " in ln for ln in main_)
     for name in ("config.yaml", "episodes.csv", "updates.csv", "policy.pt", "checkpoint.pt",
                  "reward_machine.json", "reward_machine.dot"):
         assert (out / name).exists(), name

@@ -93,3 +93,80 @@ def test_shaping_pays_for_going_round_not_into_the_wall(tmp_path: Path) -> None:
         env.close()
     assert out["geodesic"][1] > out["geodesic"][0]
     assert out["euclidean"][0] > out["euclidean"][1]
+
+
+def test_case2_potential_is_the_way_to_the_end_and_does_not_drop_at_a_stage() -> None:
+    """Phi(q, x) = -stage_weight * stages left - k * (way to the next region + the way on from
+    its middle through the later regions) / diagonal, so reaching a region changes Phi by
+    +stage_weight only (up to the grid's interpolation), not by -k x the next leg."""
+    root = Path(__file__).resolve().parents[1]
+    k, sw = 100.0, 20.0
+    env = gym.make("fspo/Arena-v0", task=str(root / "tasks" / "case2.yaml"),
+                   shaping="rm+distance", distance_weight=k, rm_potential="stages",
+                   stage_weight=sw)
+    env.reset(seed=0)
+    spec = env.unwrapped.task
+    geo = env.unwrapped.geometry
+    rm = env.get_wrapper_attr("rm")
+    phi = env.get_wrapper_attr("potential")
+    fields = {r.name: DistanceField(geo, r.area, spec.cost) for r in spec.regions}
+    diag = math.hypot(5.0, 5.0)
+    q0 = rm.initial
+    q1 = rm.step(q0, {"b"})[0]
+    q2 = rm.step(q1, {"y"})[0]
+    b, y = spec.region("b").area, spec.region("y").area
+    # by hand: from (2.0, 1.6) to b, then b's middle to y, then y's middle to g
+    way = fields["b"](2.0, 1.6) + fields["y"](b.cx, b.cy) + fields["g"](y.cx, y.cy)
+    assert phi(q0, (2.0, 1.6), False) == pytest.approx(-3 * sw - k * way / diag, rel=1e-3)
+    # stepping into y at its middle: the q2 potential there vs the q1 potential one step before
+    before = phi(q1, (y.cx, y.cy - y.r - 0.02), False)
+    after = phi(q2, (y.cx, y.cy), False)
+    step = k * 0.05 / diag  # one 5 cm step's worth of distance
+    assert after - before == pytest.approx(sw, abs=3 * step)
+    env.close()
+
+
+@pytest.mark.parametrize(("heading", "forward", "left"),
+                         [(math.pi, 1.0, 0.0), (0.0, -1.0, 0.0), (math.pi / 2, 0.0, 1.0)])
+def test_guide_points_at_the_target_in_the_open(tmp_path: Path, heading, forward, left) -> None:
+    p = tmp_path / "t.yaml"
+    p.write_text(OPEN)
+    env = gym.make("fspo/Arena-v0", task=str(p), guide=True)
+    obs, _ = env.reset(seed=0)
+    base = gym.make("fspo/Arena-v0", task=str(p)).observation_space.shape[0]
+    assert obs.shape == (base + 3,) and env.observation_space.contains(obs)
+    guide = env.get_wrapper_attr("guidance")
+    q = env.get_wrapper_attr("rm").initial
+    g = guide(q, (3.5, 1.0, heading))
+    assert g[0] == pytest.approx(forward, abs=0.05) and g[1] == pytest.approx(left, abs=0.05)
+    # the last entry: the distance to go over the diagonal, 2.8 m here (grid: within 8 %)
+    assert 2.8 / math.hypot(4, 2) - 0.01 <= g[2] <= GRID * 2.8 / math.hypot(4, 2) + 0.02
+    env.close()
+
+
+def test_guide_leads_round_the_wall(tmp_path: Path) -> None:
+    """Facing the wall (heading pi, the target straight ahead behind it), the guide turns the
+    robot up toward the wall's end: world +y is the robot's right, so `left` < 0."""
+    p = tmp_path / "t.yaml"
+    p.write_text(WALL)
+    env = gym.make("fspo/Arena-v0", task=str(p), guide=True)
+    env.reset(seed=0)
+    q = env.get_wrapper_attr("rm").initial
+    g = env.get_wrapper_attr("guidance")(q, (2.6, 0.5, math.pi))
+    assert g[1] < -0.5
+    # in the done state there is nowhere to go: all zeros
+    done = env.get_wrapper_attr("rm").step(q, {"a"})[0]
+    assert env.get_wrapper_attr("guidance")(done, (2.6, 0.5, 0.0)).tolist() == [0.0, 0.0, 0.0]
+    env.close()
+
+
+def test_guide_needs_an_arena() -> None:
+    from fspo.arena.wrappers import RewardMachineWrapper
+    from ltl2rm import to_reward_machine
+
+    class Plain(gym.Env):
+        observation_space = gym.spaces.Box(-1.0, 1.0, (2,))
+        action_space = gym.spaces.Box(-1.0, 1.0, (1,))
+
+    with pytest.raises(ValueError, match="guide=True needs an arena"):
+        RewardMachineWrapper(Plain(), to_reward_machine("F a"), guide=True)

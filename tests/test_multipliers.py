@@ -54,3 +54,21 @@ def test_state_round_trip():
 def test_bad_mode():
     with pytest.raises(ValueError, match="manual"):
         Multiplier(MultiplierSpec("auto", 0.0, 0.1, 0.1))
+
+
+def test_relative_violation_by_hand_and_clipped() -> None:
+    from fspo.trainer import relative_violation
+
+    assert relative_violation(2000.0, 500.0) == pytest.approx(3.0)
+    assert relative_violation(2000.0, 500.0, 1.0) == 1.0
+    assert relative_violation(0.0, 500.0, 1.0) == -1.0
+    assert relative_violation(750.0, 500.0, 1.0) == pytest.approx(0.5)
+    assert relative_violation(0.5, 0.0, 1.0) == pytest.approx(0.5)  # h < 1: units of 1
+    # clipped, ten updates far above the limit and ten at zero cost cancel out exactly
+    mu = Multiplier(MultiplierSpec("manual", init=1.0, eta=0.05, lr=0.05))
+    for j in [4 * 500.0] * 10:
+        mu.update(relative_violation(j, 500.0, 1.0), 0.0)
+    assert mu.value == pytest.approx(1.5)
+    for j in [0.0] * 10:
+        mu.update(relative_violation(j, 500.0, 1.0), 0.0)
+    assert mu.value == pytest.approx(1.0)

@@ -14,13 +14,25 @@ discounted sum of F telescopes to gamma^T Phi(s_T) - Phi(s_0).
   "rm+distance": Phi(s) = V*(q) - k * dist(robot, nearest region on a progress edge out of q)
                  / arena diagonal, with k = `distance_weight`. `distance="geodesic"` (default)
                  measures dist along the shortest path around the obstacles, its steps
-                 weighted up near them (`fspo.arena.geometry.DistanceField`); "euclidean" is
-                 the straight-line distance, which leads into obstacles that stand between
-                 two regions.
+                 weighted up near them (`fspo.arena.geometry.DistanceField`), and to the end
+                 of the task: the way to the next region plus the way from there through the
+                 regions of the later stages (each from the middle of the region before), so
+                 Phi does not drop when a stage is reached and the next region turns out to be
+                 far. "euclidean" is the straight-line distance to the next region only, which
+                 leads into obstacles that stand between two regions, and falls at each stage
+                 by k x the distance to the next region (with a large k, reaching a region
+                 then nets a negative reward and PPO stalled before the last one).
+
+`guide=True` appends three numbers to the observation: the direction in which the geodesic
+distance to go falls fastest, in the robot frame (a unit vector: forward, left), and that
+distance over the arena diagonal. The one-hot RM state alone left PPO to tell apart "g ends
+the task" (after y) from "g violates it" (before y) by one input bit: in some case2 seeds the
+policy drove to within ~0.6 m of g after y and dithered there for the rest of training.
 """
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 import gymnasium as gym
@@ -31,6 +43,8 @@ from ltl2rm.automata import RewardMachine, Status, labels_of, letter_of
 
 SHAPINGS = ("none", "rm", "rm+distance")
 DISTANCES = ("geodesic", "euclidean")
+GUIDE_MAX = 4.0  # bound of the guide's distance-to-go entry (in arena diagonals)
+GUIDE_STEP = 0.05  # m, central differences of the distance-to-go field
 
 
 def rm_values(
@@ -91,6 +105,7 @@ class RewardMachineWrapper(gym.Wrapper):
         rm_potential: str = "value",
         stage_weight: float = 20.0,
         distance: str = "geodesic",
+        guide: bool = False,
     ) -> None:
         super().__init__(env)
         if distance not in DISTANCES:
@@ -106,14 +121,18 @@ class RewardMachineWrapper(gym.Wrapper):
         base = env.observation_space
         assert isinstance(base, gym.spaces.Box)
         n = rm.num_states
+        arena = env.unwrapped
+        task = getattr(arena, "task", None)
+        if guide and task is None:
+            raise ValueError("guide=True needs an arena env (its task's map and regions)")
+        self.guide = guide
+        g_low, g_high = np.array([-1, -1, 0], np.float32), np.array([1, 1, GUIDE_MAX], np.float32)
         self.observation_space = gym.spaces.Box(
-            np.concatenate((base.low, np.zeros(n, dtype=np.float32))),
-            np.concatenate((base.high, np.ones(n, dtype=np.float32))),
+            np.concatenate((base.low, np.zeros(n, dtype=np.float32), g_low[:3 * guide])),
+            np.concatenate((base.high, np.ones(n, dtype=np.float32), g_high[:3 * guide])),
             dtype=np.float32,
         )
         self._eye = np.eye(n, dtype=np.float32)
-        arena = env.unwrapped
-        task = getattr(arena, "task", None)
         if task is not None:
             realisable = arena.geometry.realisable_letters()
             letters = sorted({letter_of(rm.atoms, ls) for ls in realisable})
@@ -131,15 +150,70 @@ class RewardMachineWrapper(gym.Wrapper):
             # stage 2 of delivery / case2. Stages left keep every completed stage positive.
             self.values = tuple(0.0 if d is None else -stage_weight * d for d in rm.distance)
         self._targets = progress_targets(rm, letters)
-        # one geodesic field per region that some progress edge asks for
+        # one geodesic field per region that some progress edge asks for, and for each progress
+        # edge the geodesic way from its region on to the end of the task
         self._fields: dict[str, DistanceField] = {}
-        if shaping == "rm+distance" and distance == "geodesic" and task is not None:
+        self._rest: list[list[float]] = [[0.0] * len(ts) for ts in self._targets]
+        if guide or (shaping == "rm+distance" and distance == "geodesic" and task is not None):
             for name in sorted({a for ts in self._targets for ls in ts for a in ls}):
                 self._fields[name] = DistanceField(arena.geometry, self._areas[name], task.cost)
+            self._rest = self._ways_on(arena.geometry)
         self._q = rm.initial
         self._phi = 0.0
         # labels -> (rm.step(q, labels) for each q): the arena yields few distinct label sets
         self._steps: dict[frozenset[str], tuple[tuple[int, float, bool, bool], ...]] = {}
+
+    def _ways_on(self, geometry: Any) -> list[list[float]]:
+        """rest[q][k]: geodesic distance from the k-th progress target of q (its middle) to the
+        end of the task, through the targets of the states that follow (shortest choice)."""
+        memo: dict[tuple[int, tuple[float, float]], float] = {}
+
+        def to_go(q: int, x: float, y: float) -> float:  # distance-to-go of state q at (x, y)
+            if not self._targets[q]:
+                return 0.0
+            key = (q, (x, y))
+            if key not in memo:
+                memo[key] = min(self._gap(ls, x, y) + rest(q, ls) for ls in self._targets[q])
+            return memo[key]
+
+        def rest(q: int, ls: frozenset[str]) -> float:
+            nxt = self.rm.step(q, ls)[0]  # a progress edge: rm.distance falls, so this ends
+            return to_go(nxt, *middle(geometry, [self._areas[a] for a in ls]))
+
+        return [[rest(q, ls) for ls in ts] for q, ts in enumerate(self._targets)]
+
+    def _gap(self, ls: frozenset[str], x: float, y: float) -> float:
+        return max((self._fields[a](x, y) for a in ls), default=0.0)
+
+    def to_go(self, q: int, x: float, y: float) -> float:
+        """Geodesic distance to the end of the task from (x, y) in RM state q (0 if terminal)."""
+        return min((self._gap(ls, x, y) + r
+                    for ls, r in zip(self._targets[q], self._rest[q], strict=True)), default=0.0)
+
+    def guidance(self, q: int, position: tuple[float, ...] | None) -> np.ndarray:
+        """The `guide` observation: the direction in which the distance to go falls fastest, in
+        the robot frame (forward, left; a unit vector, 0 where flat or terminal), and the
+        distance to go over the arena diagonal (clipped at GUIDE_MAX)."""
+        out = np.zeros(3, dtype=np.float32)
+        if position is None or not self._targets[q]:
+            return out
+        x, y, h = position[0], position[1], position[2]
+        e = GUIDE_STEP
+        gx = self.to_go(q, x + e, y) - self.to_go(q, x - e, y)
+        gy = self.to_go(q, x, y + e) - self.to_go(q, x, y - e)
+        norm = math.hypot(gx, gy)
+        if norm > 1e-9:
+            dx, dy = -gx / norm, -gy / norm
+            c, s = math.cos(h), math.sin(h)
+            out[0], out[1] = dx * c + dy * s, -dx * s + dy * c
+        out[2] = min(self.to_go(q, x, y) / self._diag, GUIDE_MAX)
+        return out
+
+    def _obs(self, obs: np.ndarray, q: int, info: dict[str, Any]) -> np.ndarray:
+        parts = [obs, self._eye[q]]
+        if self.guide:
+            parts.append(self.guidance(q, info.get("position")))
+        return np.concatenate(parts)
 
     def potential(self, q: int, position: tuple[float, ...] | None, terminal: bool) -> float:
         if self.shaping == "none" or terminal:
@@ -148,8 +222,7 @@ class RewardMachineWrapper(gym.Wrapper):
         if self.shaping == "rm+distance" and position is not None and self._targets[q]:
             x, y = position[0], position[1]
             if self._fields:
-                d = min(max((self._fields[a](x, y) for a in ls), default=0.0)
-                        for ls in self._targets[q])
+                d = self.to_go(q, x, y)
             else:
                 d = min(
                     max((distance_to_area(self._areas[a], x, y) for a in ls), default=0.0)
@@ -166,7 +239,7 @@ class RewardMachineWrapper(gym.Wrapper):
         self._phi = self.potential(self._q, info.get("position"), terminal=False)
         info = {**info, "rm_state": self._q, "rm_reward": 0.0, "is_success": False,
                 "violation": False, "shaping": 0.0}
-        return np.concatenate((obs, self._eye[self._q])), info
+        return self._obs(obs, self._q, info), info
 
     def step(self, action: Any) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
         obs, _, terminated, truncated, info = self.env.step(action)
@@ -186,8 +259,25 @@ class RewardMachineWrapper(gym.Wrapper):
         info["is_success"] = bool(done)
         info["violation"] = bool(violated)
         info["shaping"] = float(shaping)
-        return (np.concatenate((obs, self._eye[q])), float(r) + shaping, terminated, truncated,
-                info)
+        return self._obs(obs, q, info), float(r) + shaping, terminated, truncated, info
+
+
+def middle(geometry: Any, areas: list[Any], resolution: float = 0.02) -> tuple[float, float]:
+    """A point deep inside all of `areas` (the mean of the free grid points they share), or the
+    first area's centre when they share none."""
+    from fspo.arena.geometry import inside_np
+
+    a0 = areas[0]
+    half = a0.r if hasattr(a0, "r") else max(a0.w, a0.h) / 2
+    xs = np.arange(a0.cx - half, a0.cx + half + 1e-9, resolution)
+    ys = np.arange(a0.cy - half, a0.cy + half + 1e-9, resolution)
+    gx, gy = np.meshgrid(xs, ys, indexing="ij")
+    keep = geometry.center_clearance(np.stack((gx, gy), -1)) > geometry.radius
+    for a in areas:
+        keep &= inside_np(a, gx, gy)
+    if not keep.any():
+        return float(a0.cx), float(a0.cy)
+    return float(gx[keep].mean()), float(gy[keep].mean())
 
 
 def make_arena(
@@ -200,6 +290,7 @@ def make_arena(
     rm_potential: str = "value",
     stage_weight: float = 20.0,
     distance: str = "geodesic",
+    guide: bool = False,
     rm: RewardMachine | None = None,
     render_size: int = 400,
 ) -> gym.Env:
@@ -216,4 +307,4 @@ def make_arena(
         raise ValueError(f"reward machine atoms {sorted(missing)} name no region of the task")
     return RewardMachineWrapper(env, rm, shaping=shaping, gamma=gamma,
                                 distance_weight=distance_weight, rm_potential=rm_potential,
-                                stage_weight=stage_weight, distance=distance)
+                                stage_weight=stage_weight, distance=distance, guide=guide)
