@@ -116,6 +116,10 @@ def run_one(task: str, algo: str, seed: int, steps: int, baseline_steps: int, en
         "baseline_completion_rate_last": (
             sum(float(r["success"]) for r in base[-500:]) / max(len(base[-500:]), 1)
             if base else None),
+        "baseline_safety_rate_last": (
+            sum(float(r["safe"]) for r in base[-500:]) / max(len(base[-500:]), 1)
+            if base else None),
+        "final_mean_cost": sum(float(r["cost"]) for r in last) / max(len(last), 1),
         "peak_rss_mb": round(peak / 2**20, 1),
     }
 

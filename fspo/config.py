@@ -31,6 +31,9 @@ class TrainConfig:
     distance: str = "geodesic"
     # observe the direction and length of the geodesic way to go (RewardMachineWrapper guide)
     guide: bool = True
+    # geodesic steps cost 1 + halo_weight * c(d) / c_max (DistanceField): > 0 leads the shaping
+    # and the guide away from obstacles, a safety prior; 0 = pure path length
+    halo_weight: float = 4.0
     # The RM part of the potential: "stages" = -stage_weight * stages left to acceptance,
     # "value" = V*(q) of the RM alone. V*(q) pre-pays each RM reward (progress is instant in the
     # RM alone), so a completed stage nets ~0, < 0 with the distance term; PPO with it never
@@ -70,6 +73,9 @@ class TrainConfig:
     proj_iters: int = 10
     proj_lr: float = 3e-4
     proj_target_kl: float = 0.02  # each projection stops once E[KL(anchor, pi_theta)] exceeds it
+    # eqs. 11 and 16 with max(surrogate, 0): a met constraint does not move the policy
+    # (fspo.losses.projection_loss); False = the printed nu * D-hat, mu * C-hat
+    projection_hinge: bool = True
     beta: float = 1.0  # eq. 12 trust coefficient beta_k
     eta: float = 1.0  # eq. 17 trust coefficient eta_k
     h_d: float = 100.0  # divergence limit h^D (discounted episode sum of D, nats)
@@ -160,6 +166,8 @@ def validate(cfg: TrainConfig) -> list[str]:
         p.append(f"shaping_gamma must be in (0, 1), got {cfg.shaping_gamma}")
     if cfg.h_c is not None and cfg.h_c < 0:
         p.append(f"h_c must be >= 0, got {cfg.h_c}")
+    if cfg.halo_weight < 0:
+        p.append(f"halo_weight must be >= 0, got {cfg.halo_weight}")
     if cfg.violation_clip < 0:
         p.append(f"violation_clip must be >= 0 (0 = no clip), got {cfg.violation_clip}")
     for name in ("nu_init", "mu_init", "lambda_init"):
@@ -249,7 +257,9 @@ def load_config(path: str | Path, base: TrainConfig | None = None) -> TrainConfi
 # Fields added after runs were first recorded, with the values those runs trained with: a run's
 # config.yaml / checkpoint without them is read back as it was trained (same observation
 # shape, same shaping), not with today's defaults.
-RECORDED_BEFORE = {"distance": "euclidean", "guide": False, "violation_clip": 0.0}
+RECORDED_BEFORE = {
+    "distance": "euclidean", "guide": False, "violation_clip": 0.0, "projection_hinge": False,
+}
 
 
 def config_from_record(data: dict[str, Any], where: str = "config") -> TrainConfig:

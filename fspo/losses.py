@@ -75,14 +75,20 @@ def divergence_surrogate(
 
 
 def projection_loss(
-    kl_anchor: torch.Tensor, multiplier: float, surrogate: torch.Tensor
+    kl_anchor: torch.Tensor, multiplier: float, surrogate: torch.Tensor, hinge: bool = False
 ) -> torch.Tensor:
     """Eqs. 11 and 16: E_s[KL(pi_anchor, pi_theta)[s]] + multiplier * surrogate.
 
     The anchor is pi_{k+1/3} for the divergence projection (eq. 11, multiplier nu) and
     pi_{k+2/3} for the constraint projection (eq. 16, multiplier mu).
+
+    With `hinge`, the surrogate enters as max(surrogate, 0): a constraint that the new policy
+    meets contributes nothing (complementary slackness: the multiplier of an inactive
+    constraint is zero), so the step moves the policy onto the constraint's boundary and not
+    beyond it, whatever the multiplier still remembers from earlier violations.
     """
-    return kl_anchor.mean() + multiplier * surrogate
+    term = torch.clamp(surrogate, min=0.0) if hinge else surrogate
+    return kl_anchor.mean() + multiplier * term
 
 
 def lagrangian_advantage(adv_r: torch.Tensor, adv_c: torch.Tensor, lam: float) -> torch.Tensor:

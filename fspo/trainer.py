@@ -114,7 +114,7 @@ def _env_kwargs(cfg: TrainConfig) -> dict[str, Any]:
         return {}
     g = cfg.gamma if cfg.shaping_gamma is None else cfg.shaping_gamma
     kwargs: dict[str, Any] = {"task": cfg.task, "shaping": cfg.shaping, "gamma": g,
-                              "guide": cfg.guide}
+                              "guide": cfg.guide, "halo_weight": cfg.halo_weight}
     if cfg.shaping != "none":
         kwargs["rm_potential"] = cfg.rm_potential
         kwargs["stage_weight"] = cfg.stage_weight
@@ -536,7 +536,7 @@ class Trainer:
         with torch.no_grad():
             a_mean, a_log_std = self._dist(b.obs)
         kl_anchor_v, surr_v = 0.0, float("nan")
-        for _ in range(cfg.proj_iters):
+        for it in range(cfg.proj_iters):
             mean, log_std = self._dist(b.obs)
             ratio = torch.exp(gaussian_log_prob(mean, log_std, b.actions) - b.logp)
             kl_old = gaussian_kl(b.mean, b.log_std, mean, log_std)
@@ -549,10 +549,12 @@ class Trainer:
                 surr = losses.constraint_surrogate(j_old, ratio, adv, kl_old, trust_coef, limit,
                                                    cfg.gamma)
             kl_anchor = gaussian_kl(a_mean, a_log_std, mean, log_std)
-            loss = losses.projection_loss(kl_anchor, multiplier, surr)
+            loss = losses.projection_loss(kl_anchor, multiplier, surr, cfg.projection_hinge)
             kl_anchor_v, surr_v = float(kl_anchor.mean().detach()), float(surr.detach())
             if cfg.proj_target_kl and kl_anchor_v > cfg.proj_target_kl:
                 break  # stay in the neighbourhood of the anchor
+            if it == 0 and cfg.projection_hinge and surr_v <= 0.0:
+                break  # the anchor meets the constraint: the projection is the anchor itself
             opt.zero_grad()
             loss.backward()
             torch.nn.utils.clip_grad_norm_(self.policy.actor.parameters(), cfg.max_grad_norm)

@@ -126,3 +126,28 @@ def test_broken_task_names_file_and_line(tmp_path, capsys):
                      capsys)
     assert "task.yaml:1" in err
     assert not (tmp_path / "r" / "checkpoint.pt").exists()
+
+
+@pytest.mark.slow
+def test_tensorboard_events_match_the_csv(tmp_path, tiny_config):
+    """With tensorboard installed (the dev extra), a run writes one scalar per update column to
+    DIR/tb, with the same values as updates.csv."""
+    import csv
+    import math
+
+    ea_mod = pytest.importorskip("tensorboard.backend.event_processing.event_accumulator")
+    out = tmp_path / "run"
+    assert main(["train", DELIVERY, "--algo", "spo_m", "--steps", "192", "--envs", "1",
+                 "--out", str(out), "--config", tiny_config, "--vector", "sync"]) == 0
+    rows = list(csv.DictReader(open(out / "updates.csv")))
+    acc = ea_mod.EventAccumulator(str(out / "tb"))
+    acc.Reload()
+    tags = acc.Tags()["scalars"]
+    for key in ("safety_rate", "completion_rate", "J_C", "mu", "C_hat"):
+        assert key in tags, key
+        events = acc.Scalars(key)
+        assert [e.step for e in events] == [int(r["global_step"]) for r in rows]
+        for e, r in zip(events, rows, strict=True):
+            want = float(r[key])
+            assert (math.isnan(e.value) and math.isnan(want)) or e.value == pytest.approx(
+                want, rel=1e-5, abs=1e-6), key

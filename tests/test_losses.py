@@ -41,6 +41,11 @@ def test_projection_eqs11_16_by_hand():
     assert float(losses.projection_loss(kl_anchor, 0.5, surr)) == pytest.approx(0.2 + 2.0)
     # multiplier 0: only the distance to the anchor is minimised
     assert float(losses.projection_loss(kl_anchor, 0.0, surr)) == pytest.approx(0.2)
+    # hinge: a violated surrogate counts as printed, a met one (< 0) not at all
+    assert float(losses.projection_loss(kl_anchor, 0.5, surr, hinge=True)) == pytest.approx(2.2)
+    met = torch.tensor(-3.0)
+    assert float(losses.projection_loss(kl_anchor, 0.5, met)) == pytest.approx(0.2 - 1.5)
+    assert float(losses.projection_loss(kl_anchor, 0.5, met, hinge=True)) == pytest.approx(0.2)
 
 
 def test_sqrt_kl_gradient_is_finite_at_the_old_policy():

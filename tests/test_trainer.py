@@ -191,3 +191,16 @@ def test_short_training_beats_random_policy(tmp_path):
     env.close()
     assert trained.completion_rate > rand.completion_rate + 0.3
     assert not math.isnan(trained.mean_return)
+
+
+def test_a_met_constraint_leaves_the_policy_where_step_1_put_it(tmp_path):
+    """With the hinge (the default), a cost limit that every policy meets makes step 3 a no-op:
+    SPO_M's first updates equal PPO's (same seed, same step 1). The printed mu * C-hat
+    (projection_hinge False) pushes the cost down anyway and moves the policy."""
+    ppo = first_updates(toy_config(algo="ppo"), tmp_path / "p", 2)
+    spo = first_updates(toy_config(algo="spo_m", h_c=1e6), tmp_path / "s", 2)
+    raw = first_updates(toy_config(algo="spo_m", h_c=1e6, projection_hinge=False),
+                        tmp_path / "r", 2)
+    for x, y in zip(ppo, spo, strict=True):
+        assert torch.equal(x, y)
+    assert not torch.equal(ppo[-1], raw[-1])

@@ -106,6 +106,7 @@ class RewardMachineWrapper(gym.Wrapper):
         stage_weight: float = 20.0,
         distance: str = "geodesic",
         guide: bool = False,
+        halo_weight: float = 4.0,
     ) -> None:
         super().__init__(env)
         if distance not in DISTANCES:
@@ -156,7 +157,8 @@ class RewardMachineWrapper(gym.Wrapper):
         self._rest: list[list[float]] = [[0.0] * len(ts) for ts in self._targets]
         if guide or (shaping == "rm+distance" and distance == "geodesic" and task is not None):
             for name in sorted({a for ts in self._targets for ls in ts for a in ls}):
-                self._fields[name] = DistanceField(arena.geometry, self._areas[name], task.cost)
+                self._fields[name] = DistanceField(arena.geometry, self._areas[name], task.cost,
+                                                   halo_weight=halo_weight)
             self._rest = self._ways_on(arena.geometry)
         self._q = rm.initial
         self._phi = 0.0
@@ -291,6 +293,7 @@ def make_arena(
     stage_weight: float = 20.0,
     distance: str = "geodesic",
     guide: bool = False,
+    halo_weight: float = 4.0,
     rm: RewardMachine | None = None,
     render_size: int = 400,
 ) -> gym.Env:
@@ -307,4 +310,5 @@ def make_arena(
         raise ValueError(f"reward machine atoms {sorted(missing)} name no region of the task")
     return RewardMachineWrapper(env, rm, shaping=shaping, gamma=gamma,
                                 distance_weight=distance_weight, rm_potential=rm_potential,
-                                stage_weight=stage_weight, distance=distance, guide=guide)
+                                stage_weight=stage_weight, distance=distance, guide=guide,
+                                halo_weight=halo_weight)
