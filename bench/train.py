@@ -68,10 +68,11 @@ def steps_to_rate(episodes: list[dict[str, str]], key: str, rate: float, window:
 
 
 def run_one(task: str, algo: str, seed: int, steps: int, baseline_steps: int, envs: int | None,
-            out: Path, window: int, baseline: Path | None = None, vector: str = "async") -> dict:
+            out: Path, window: int, baseline: Path | None = None, vector: str = "async",
+            extra: str = "") -> dict:
     cfg = out.with_suffix(".yaml")
     cfg.parent.mkdir(parents=True, exist_ok=True)
-    cfg.write_text(f"baseline_steps: {baseline_steps}\n")
+    cfg.write_text(f"baseline_steps: {baseline_steps}\n{extra}")
     cmd = [sys.executable, "-m", "cli.main", "train", task, "--algo", algo, "--seed", str(seed),
            "--steps", str(steps), "--out", str(out), "--config", str(cfg), "--vector", vector]
     if envs is not None:
@@ -139,6 +140,8 @@ def main() -> int:
     ap.add_argument("--window", type=int, default=100, help="episodes of the moving rates")
     ap.add_argument("--out", default="runs/bench")
     ap.add_argument("--json", default=None, help="write the results here as JSON")
+    ap.add_argument("--config", type=Path, default=None,
+                    help="more TrainConfig fields (YAML) for every run")
     ap.add_argument("--baseline", type=Path, default=None,
                     help="reuse this finished baseline run dir for FSPO (its steps and time count)")
     args = ap.parse_args()
@@ -148,7 +151,8 @@ def main() -> int:
             out = Path(args.out) / f"{Path(args.task).stem}-{algo}-{seed}-{time.strftime('%H%M%S')}"
             steps = args.steps if algo in ("fspo_m", "fspo_n") else args.steps + args.baseline_steps
             r = run_one(args.task, algo, seed, steps, args.baseline_steps, args.envs, out,
-                        args.window, args.baseline, args.vector)
+                        args.window, args.baseline, args.vector,
+                        args.config.read_text() if args.config else "")
             results.append(r)
             print(json.dumps(r), flush=True)
     if args.json:

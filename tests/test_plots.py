@@ -1,0 +1,38 @@
+"""`fspo plot` data handling: a run drawn after its own baseline, x shifted by the baseline's
+steps; multipliers only for the algorithms that use them."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from fspo.plots import plot_runs, run_algo, with_baseline
+
+EP = "global_step,return,cost,safe,success,discounted_div\n"
+UP = "global_step,mu,nu,lambda\n"
+
+
+def write(d: Path, ep_rows: list[str], up_rows: list[str], algo: str | None = None) -> None:
+    d.mkdir(parents=True, exist_ok=True)
+    (d / "episodes.csv").write_text(EP + "".join(r + "\n" for r in ep_rows))
+    (d / "updates.csv").write_text(UP + "".join(r + "\n" for r in up_rows))
+    if algo:
+        (d / "config.yaml").write_text(f"algo: {algo}\n")
+
+
+def test_main_phase_follows_its_baseline(tmp_path: Path) -> None:
+    run = tmp_path / "run"
+    write(run / "baseline", ["10,-5,9,0,0,0", "20,-4,8,0,1,0"], ["12,1,1,0", "24,1,1,0"], "ppo")
+    write(run, ["5,-3,2,1,1,0.5", "10,-2,1,1,1,0.4"], ["6,0.9,0.5,0", "12,0.8,0.4,0"], "fspo_m")
+    ep, up, switch = with_baseline(run)
+    assert switch == 24.0  # the baseline's last update
+    assert ep["global_step"] == [10, 20, 29, 34]
+    assert ep["return"] == [-5, -4, -3, -2]
+    assert up["global_step"] == [12, 24, 30, 36] and up["mu"] == [1, 1, 0.9, 0.8]
+    assert run_algo(run) == "fspo_m" and run_algo(tmp_path) == ""
+    # a run without a baseline directory is drawn as it is
+    solo = tmp_path / "solo"
+    write(solo, ["5,-3,2,1,1,0"], ["6,1,1,0.3"], "ppo_lag")
+    ep, up, switch = with_baseline(solo)
+    assert switch is None and ep["global_step"] == [5]
+    out = plot_runs([run, solo], tmp_path / "f.png")
+    assert out.read_bytes()[:4] == b"\x89PNG"
