@@ -11,9 +11,10 @@ def add_parser(p: argparse.ArgumentParser) -> None:
     p.add_argument("task", help="task YAML (tasks/*.yaml)")
     p.add_argument("--algo", choices=["fspo_m", "fspo_n", "spo_m", "spo_n", "ppo_lag", "ppo"],
                    help="algorithm (default from the config: fspo_m)")
-    p.add_argument("--steps", type=int, help="env steps of the main run (baseline not included)")
+    p.add_argument("--steps", type=int, help="env steps of the main run (baseline not included; "
+                   "rounded up to whole rollouts)")
     p.add_argument("--seed", type=int, help="random seed (default 0)")
-    p.add_argument("--envs", type=int, help="environments stepped in parallel (default 2)")
+    p.add_argument("--envs", type=int, help="environments stepped in parallel (default 8)")
     p.add_argument("--workers", type=int,
                    help="env worker processes; each steps envs/workers envs (default 2)")
     p.add_argument("--out", help="run directory (default runs/<task>-<algo>-<seed>-<time>)")

@@ -66,9 +66,12 @@ def with_baseline(run_dir: Path) -> tuple[dict, dict, float | None]:
     shift = float(b_up["global_step"][-1]) if b_up.get("global_step") else 0.0
 
     def join(b: dict, m: dict, keys: tuple[str, ...]) -> dict:
-        out = {k: list(b.get(k, [np.nan] * len(b["global_step"]))) + list(m.get(k, []))
-               for k in keys if k in m}
-        out["global_step"] = list(b["global_step"]) + [x + shift for x in m["global_step"]]
+        # either side may have no rows yet (a short run in which no episode ended)
+        nb, nm = len(b.get("global_step", [])), len(m.get("global_step", []))
+        out = {k: list(b.get(k, [np.nan] * nb)) + list(m.get(k, [np.nan] * nm))
+               for k in keys if k in b or k in m}
+        out["global_step"] = (list(b.get("global_step", []))
+                              + [x + shift for x in m.get("global_step", [])])
         return out
 
     ep_keys = ("return", "cost", "safe", "success", "discounted_div")

@@ -36,3 +36,13 @@ def test_main_phase_follows_its_baseline(tmp_path: Path) -> None:
     assert switch is None and ep["global_step"] == [5]
     out = plot_runs([run, solo], tmp_path / "f.png")
     assert out.read_bytes()[:4] == b"\x89PNG"
+
+
+def test_a_baseline_without_episodes_yet(tmp_path: Path) -> None:
+    """A short run's baseline may have ended no episode: its CSV has a header only."""
+    run = tmp_path / "run"
+    write(run / "baseline", [], ["12,1,1,0"], "ppo")
+    write(run, ["5,-3,2,1,1,0.5"], ["6,0.9,0.5,0"], "fspo_m")
+    ep, _, switch = with_baseline(run)
+    assert switch == 12.0 and ep["global_step"] == [17] and ep["return"] == [-3]
+    assert plot_runs([run], tmp_path / "f.png").exists()
