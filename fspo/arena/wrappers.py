@@ -286,18 +286,15 @@ def make_arena(
     task: Any,
     *,
     render_mode: str | None = None,
-    shaping: str = "none",
-    gamma: float = 0.99,
-    distance_weight: float = 10.0,
-    rm_potential: str = "value",
-    stage_weight: float = 20.0,
-    distance: str = "geodesic",
-    guide: bool = False,
-    halo_weight: float = 4.0,
     rm: RewardMachine | None = None,
     render_size: int = 400,
+    **options: Any,
 ) -> gym.Env:
-    """Entry point of `fspo/Arena-v0`: the arena of `task` (path or TaskSpec) with its RM."""
+    """Entry point of `fspo/Arena-v0`: the arena of `task` (path or TaskSpec) with its RM.
+
+    `options` are RewardMachineWrapper's keywords (shaping, gamma, distance_weight,
+    rm_potential, stage_weight, distance, guide, halo_weight), with its defaults.
+    """
     from fspo.arena.env import ArenaEnv
 
     env = ArenaEnv(task, render_mode=render_mode, render_size=render_size)
@@ -308,7 +305,9 @@ def make_arena(
     missing = set(rm.atoms) - {r.name for r in env.task.regions}
     if missing:
         raise ValueError(f"reward machine atoms {sorted(missing)} name no region of the task")
-    return RewardMachineWrapper(env, rm, shaping=shaping, gamma=gamma,
-                                distance_weight=distance_weight, rm_potential=rm_potential,
-                                stage_weight=stage_weight, distance=distance, guide=guide,
-                                halo_weight=halo_weight)
+    try:
+        return RewardMachineWrapper(env, rm, **options)
+    except TypeError as exc:  # an unknown keyword: say which ones there are
+        env.close()
+        raise TypeError(f"fspo/Arena-v0: {exc}; options: shaping, gamma, distance_weight, "
+                        "rm_potential, stage_weight, distance, guide, halo_weight") from None
