@@ -137,6 +137,9 @@ def main() -> None:
         "fspo/Arena-v0 (RM)": env_stepper(gym.make("fspo/Arena-v0", task=args.task)),
         "  with rm+distance": env_stepper(gym.make("fspo/Arena-v0", task=args.task,
                                                    shaping="rm+distance")),
+        "  + guide (learner)": env_stepper(gym.make(
+            "fspo/Arena-v0", task=args.task, shaping="rm+distance", guide=True,
+            rm_potential="stages", distance_weight=100.0)),
     }, args.steps)
     plain_best, plain_cpu = res["plain PyBullet loop"]
     print(f"{'':24s} {'best wall':>10s} {'CPU time':>10s}  (steps/s; % of the plain loop)")

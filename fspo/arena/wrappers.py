@@ -160,6 +160,12 @@ class RewardMachineWrapper(gym.Wrapper):
                 self._fields[name] = DistanceField(arena.geometry, self._areas[name], task.cost,
                                                    halo_weight=halo_weight)
             self._rest = self._ways_on(arena.geometry)
+        # per RM state: (the fields of each progress target, the way on from it), for to_go
+        self._plan = [[(tuple(self._fields[a] for a in sorted(ls)), r)
+                       for ls, r in zip(ts, rs, strict=True)]
+                      for ts, rs in zip(self._targets, self._rest, strict=True)
+                      ] if self._fields else [[] for _ in self._targets]
+        self._last_to_go: tuple[int, float, float, float] | None = None
         self._q = rm.initial
         self._phi = 0.0
         # labels -> (rm.step(q, labels) for each q): the arena yields few distinct label sets
@@ -188,9 +194,22 @@ class RewardMachineWrapper(gym.Wrapper):
         return max((self._fields[a](x, y) for a in ls), default=0.0)
 
     def to_go(self, q: int, x: float, y: float) -> float:
-        """Geodesic distance to the end of the task from (x, y) in RM state q (0 if terminal)."""
-        return min((self._gap(ls, x, y) + r
-                    for ls, r in zip(self._targets[q], self._rest[q], strict=True)), default=0.0)
+        """Geodesic distance to the end of the task from (x, y) in RM state q (0 if terminal):
+        the nearest progress target's (the farthest of its regions, for a target that needs
+        several at once) plus the way on from it. The last answer is kept: a step asks for the
+        same point twice, for the potential and for the guide."""
+        last = self._last_to_go
+        if last is not None and last[0] == q and last[1] == x and last[2] == y:
+            return last[3]
+        best = 0.0
+        for k, (fields, rest) in enumerate(self._plan[q]):
+            d = fields[0](x, y)
+            for f in fields[1:]:
+                d = max(d, f(x, y))
+            if k == 0 or d + rest < best:
+                best = d + rest
+        self._last_to_go = (q, x, y, best)
+        return best
 
     def guidance(self, q: int, position: tuple[float, ...] | None) -> np.ndarray:
         """The `guide` observation: the direction in which the distance to go falls fastest, in
@@ -201,6 +220,7 @@ class RewardMachineWrapper(gym.Wrapper):
             return out
         x, y, h = position[0], position[1], position[2]
         e = GUIDE_STEP
+        value = self.to_go(q, x, y)
         gx = self.to_go(q, x + e, y) - self.to_go(q, x - e, y)
         gy = self.to_go(q, x, y + e) - self.to_go(q, x, y - e)
         norm = math.hypot(gx, gy)
@@ -208,7 +228,7 @@ class RewardMachineWrapper(gym.Wrapper):
             dx, dy = -gx / norm, -gy / norm
             c, s = math.cos(h), math.sin(h)
             out[0], out[1] = dx * c + dy * s, -dx * s + dy * c
-        out[2] = min(self.to_go(q, x, y) / self._diag, GUIDE_MAX)
+        out[2] = min(value / self._diag, GUIDE_MAX)
         return out
 
     def _obs(self, obs: np.ndarray, q: int, info: dict[str, Any]) -> np.ndarray:
