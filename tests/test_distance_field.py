@@ -171,14 +171,3 @@ def test_guide_needs_an_arena() -> None:
     with pytest.raises(ValueError, match="guide=True needs an arena"):
         RewardMachineWrapper(Plain(), to_reward_machine("F a"), guide=True)
 
-
-def test_value_grad_is_the_slope_of_the_interpolation(tmp_path: Path) -> None:
-    """Inside a grid cell the bilinear field is smooth: its gradient equals central
-    differences taken within the cell, and the value equals __call__."""
-    f, _ = field(tmp_path, WALL)
-    for x, y in [(3.013, 0.511), (1.234, 2.37), (2.61, 0.92)]:
-        v, gx, gy = f.value_grad(x, y)
-        e = 1e-5
-        assert v == f(x, y)
-        assert gx == pytest.approx((f(x + e, y) - f(x - e, y)) / (2 * e), rel=1e-4, abs=1e-6)
-        assert gy == pytest.approx((f(x, y + e) - f(x, y - e)) / (2 * e), rel=1e-4, abs=1e-6)

@@ -248,21 +248,12 @@ class DistanceField:
         self._nx, self._ny = nx, ny
 
     def __call__(self, x: float, y: float) -> float:
-        """Bilinear interpolation of the field at (x, y); clamped to the grid's cell centres."""
-        return self.value_grad(x, y)[0]
-
-    def value_grad(self, x: float, y: float) -> tuple[float, float, float]:
-        """The interpolated field at (x, y) and its gradient (d/dx, d/dy, per metre) within the
-        grid cell there: plain Python on a list copy of the grid (one env step's worth of
-        numpy scalar indexing costs more than the arithmetic)."""
+        """Bilinear interpolation of the field at (x, y); clamped to the grid's cell centres.
+        Plain Python on a list copy of the grid: numpy scalar indexing would cost more than
+        the arithmetic, once per env step."""
         u = min(max(x * self._sx - 0.5, 0.0), self._nx - 1.0)
         v = min(max(y * self._sy - 0.5, 0.0), self._ny - 1.0)
         i, j = min(int(u), self._nx - 2), min(int(v), self._ny - 2)
         a, b = u - i, v - j
         r0, r1 = self._rows[i], self._rows[i + 1]
-        f00, f01, f10, f11 = r0[j], r0[j + 1], r1[j], r1[j + 1]
-        lo, hi = (1 - b) * f00 + b * f01, (1 - b) * f10 + b * f11
-        value = (1 - a) * lo + a * hi
-        gx = (hi - lo) * self._sx
-        gy = ((1 - a) * (f01 - f00) + a * (f11 - f10)) * self._sy
-        return value, gx, gy
+        return (1 - a) * ((1 - b) * r0[j] + b * r0[j + 1]) + a * ((1 - b) * r1[j] + b * r1[j + 1])
