@@ -171,3 +171,25 @@ def test_guide_needs_an_arena() -> None:
     with pytest.raises(ValueError, match="guide=True needs an arena"):
         RewardMachineWrapper(Plain(), to_reward_machine("F a"), guide=True)
 
+
+
+def test_a_progress_letter_outside_every_region(tmp_path: Path) -> None:
+    """`F !a`: the empty letter (outside a) completes the task, so one progress target needs
+    no region: distance 0 for it, wherever the robot is, and no guide direction."""
+    p = tmp_path / "t.yaml"
+    p.write_text(OPEN.replace('formula: "F a"', 'formula: "(F !a) & F a"'))
+    env = gym.make("fspo/Arena-v0", task=str(p), shaping="rm+distance", guide=True,
+                   distance_weight=10.0)
+    env.reset(seed=0)
+    rm = env.get_wrapper_attr("rm")
+    to_go = env.get_wrapper_attr("to_go")
+    q0 = rm.initial
+    in_a = rm.step(q0, {"a"})[0]  # a seen, !a still to come: the empty letter is the target
+    assert to_go(in_a, 3.5, 1.0) == 0.0 and to_go(in_a, 1.0, 1.5) == 0.0
+    # in q0 two targets: {} (then a, from the arena's centre (2, 1), the stand-in middle of a
+    # letter with no region) and {a} (then !a, nothing more): the shorter of the two
+    f = DistanceField(env.unwrapped.geometry, env.unwrapped.task.region("a").area,
+                      env.unwrapped.task.cost)
+    for x, y in [(3.5, 1.0), (0.9, 1.0)]:
+        assert to_go(q0, x, y) == pytest.approx(min(f(2.0, 1.0), f(x, y)), rel=1e-9)
+    env.close()

@@ -151,47 +151,34 @@ class RewardMachineWrapper(gym.Wrapper):
             # stage 2 of delivery / case2. Stages left keep every completed stage positive.
             self.values = tuple(0.0 if d is None else -stage_weight * d for d in rm.distance)
         self._targets = progress_targets(rm, letters)
-        # one geodesic field per region that some progress edge asks for, and for each progress
-        # edge the geodesic way from its region on to the end of the task
+        # one geodesic field per region that some progress edge asks for, and per RM state the
+        # plan of to_go: (the fields of each progress target, the way on from that target)
         self._fields: dict[str, DistanceField] = {}
-        self._rest: list[list[float]] = [[0.0] * len(ts) for ts in self._targets]
+        self._plan: list[list[tuple[tuple[DistanceField, ...], float]]] = [
+            [] for _ in self._targets]
+        self._last_to_go: tuple[int, float, float, float] | None = None
         if guide or (shaping == "rm+distance" and distance == "geodesic" and task is not None):
             for name in sorted({a for ts in self._targets for ls in ts for a in ls}):
                 self._fields[name] = DistanceField(arena.geometry, self._areas[name], task.cost,
                                                    halo_weight=halo_weight)
-            self._rest = self._ways_on(arena.geometry)
-        # per RM state: (the fields of each progress target, the way on from it), for to_go
-        self._plan = [[(tuple(self._fields[a] for a in sorted(ls)), r)
-                       for ls, r in zip(ts, rs, strict=True)]
-                      for ts, rs in zip(self._targets, self._rest, strict=True)
-                      ] if self._fields else [[] for _ in self._targets]
-        self._last_to_go: tuple[int, float, float, float] | None = None
+            self._plan_ways(arena.geometry)
         self._q = rm.initial
         self._phi = 0.0
         # labels -> (rm.step(q, labels) for each q): the arena yields few distinct label sets
         self._steps: dict[frozenset[str], tuple[tuple[int, float, bool, bool], ...]] = {}
 
-    def _ways_on(self, geometry: Any) -> list[list[float]]:
-        """rest[q][k]: geodesic distance from the k-th progress target of q (its middle) to the
-        end of the task, through the targets of the states that follow (shortest choice)."""
-        memo: dict[tuple[int, tuple[float, float]], float] = {}
-
-        def to_go(q: int, x: float, y: float) -> float:  # distance-to-go of state q at (x, y)
-            if not self._targets[q]:
-                return 0.0
-            key = (q, (x, y))
-            if key not in memo:
-                memo[key] = min(self._gap(ls, x, y) + rest(q, ls) for ls in self._targets[q])
-            return memo[key]
-
-        def rest(q: int, ls: frozenset[str]) -> float:
-            nxt = self.rm.step(q, ls)[0]  # a progress edge: rm.distance falls, so this ends
-            return to_go(nxt, *middle(geometry, [self._areas[a] for a in ls]))
-
-        return [[rest(q, ls) for ls in ts] for q, ts in enumerate(self._targets)]
-
-    def _gap(self, ls: frozenset[str], x: float, y: float) -> float:
-        return max((self._fields[a](x, y) for a in ls), default=0.0)
+    def _plan_ways(self, geometry: Any) -> None:
+        """Fill `_plan`: for each progress target of q, the way on from its middle to the end
+        of the task, the to_go of the state it leads to. A progress edge lowers rm.distance, so
+        states planned in order of rising distance find their successors' plans done."""
+        order = sorted(range(len(self._targets)),
+                       key=lambda q: (self.rm.distance[q] is None, self.rm.distance[q] or 0))
+        for q in order:
+            for ls in self._targets[q]:
+                nxt = self.rm.step(q, ls)[0]
+                rest = self.to_go(nxt, *middle(geometry, [self._areas[a] for a in ls]))
+                self._plan[q].append((tuple(self._fields[a] for a in sorted(ls)), rest))
+        self._last_to_go = None
 
     def to_go(self, q: int, x: float, y: float) -> float:
         """Geodesic distance to the end of the task from (x, y) in RM state q (0 if terminal):
@@ -203,7 +190,7 @@ class RewardMachineWrapper(gym.Wrapper):
             return last[3]
         best = 0.0
         for k, (fields, rest) in enumerate(self._plan[q]):
-            d = fields[0](x, y)
+            d = fields[0](x, y) if fields else 0.0  # () = the letter with no region
             for f in fields[1:]:
                 d = max(d, f(x, y))
             if k == 0 or d + rest < best:
@@ -285,10 +272,13 @@ class RewardMachineWrapper(gym.Wrapper):
 
 
 def middle(geometry: Any, areas: list[Any], resolution: float = 0.02) -> tuple[float, float]:
-    """A point deep inside all of `areas` (the mean of the free grid points they share), or the
-    first area's centre when they share none."""
+    """A point deep inside all of `areas` (the mean of the free grid points they share), the
+    first area's centre when they share none, the arena's centre for no areas at all (a
+    progress letter that holds outside every region)."""
     from fspo.arena.geometry import inside_np
 
+    if not areas:
+        return geometry.width / 2, geometry.height / 2
     a0 = areas[0]
     half = a0.r if hasattr(a0, "r") else max(a0.w, a0.h) / 2
     xs = np.arange(a0.cx - half, a0.cx + half + 1e-9, resolution)
