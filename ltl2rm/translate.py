@@ -68,6 +68,11 @@ from ltl2rm.nba import (
 )
 
 
+def _set_name(names: tuple[str, ...] | list[str], states: int) -> str:
+    """The name of a subset-construction state: its NBA states' names in braces."""
+    return "{" + ", ".join(names[q] for q in bits(states)) + "}"
+
+
 def to_ldba(formula: Formula | str) -> LDBA:
     """The LDBA of `formula` (a `Formula` or its text in Spot syntax)."""
     f = as_formula(formula)
@@ -192,7 +197,7 @@ def semi_determinize(nba: NBA, text: str = "") -> LDBA:
     }
 
     def set_name(states: int) -> str:
-        return "{" + ", ".join(nba.names[q] for q in bits(states)) + "}"
+        return _set_name(nba.names, states)
 
     def pair_name(r: int, b: int) -> str:
         if b == COPY:
@@ -406,7 +411,7 @@ def semi_determinize_tgba(tgba: TGBA, text: str = "") -> LDBA:
     accepting = {j for j, (r, b, level) in enumerate(triples) if b == r and r and level == k - 1}
 
     def set_name(states: int) -> str:
-        return "{" + ", ".join(tgba.names[q] for q in bits(states)) + "}"
+        return _set_name(tgba.names, states)
 
     def pair_name(p: tuple[int, int, int]) -> str:
         r, b, level = p

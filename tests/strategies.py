@@ -10,6 +10,7 @@ from __future__ import annotations
 from hypothesis import strategies as st
 
 from ltl2rm import ast
+from ltl2rm.automata import RewardConfig, RewardMachine, Status
 
 ATOMS = ("a", "b", "area_y", "door open")
 
@@ -166,4 +167,21 @@ def reward_machines(draw, max_states: int = 5):
         distance=tuple(draw(st.none() | st.integers(0, 4)) for _ in range(n)),
         config=config,
         formula=d.formula,
+    )
+
+
+def case1_rm() -> RewardMachine:
+    """The reward machine of (!y U b) & F b written by hand, independent of ltl2rm's compiler:
+    atoms (b, y), letters 0 = {}, 1 = {b}, 2 = {y}, 3 = {b, y}; r0 -1, progress +20, violation
+    -100."""
+    return RewardMachine(
+        atoms=("b", "y"),
+        states=("(!y U b) & F b", "true", "false"),
+        initial=0,
+        delta=((0, 1, 2, 1), (1, 1, 1, 1), (2, 2, 2, 2)),
+        reward=((-1.0, 20.0, -100.0, 20.0), (0.0,) * 4, (0.0,) * 4),
+        status=(Status.OPEN, Status.DONE, Status.VIOLATED),
+        distance=(1, 0, None),
+        config=RewardConfig(progress=(20.0,)),
+        formula="(!y U b) & F b",
     )

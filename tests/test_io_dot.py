@@ -8,7 +8,7 @@ import pydot
 import pytest
 from hypothesis import given, settings
 
-from ltl2rm.automata import DFA, LDBA, Edge, RewardConfig, RewardMachine, Status
+from ltl2rm.automata import DFA, LDBA, Edge, Status
 from ltl2rm.io_dot import (
     INSTALL_HINT,
     GraphvizMissingError,
@@ -17,7 +17,7 @@ from ltl2rm.io_dot import (
     to_dot,
 )
 from ltl2rm.parser import parse
-from tests.strategies import dfas, eval_guard, ldbas, reward_machines
+from tests.strategies import case1_rm, dfas, eval_guard, ldbas, reward_machines
 
 # pydot's DOT reader (used here only to read the drawings back) uses old pyparsing names.
 pytestmark = pytest.mark.filterwarnings("ignore:.*deprecated.*:DeprecationWarning")
@@ -107,16 +107,7 @@ def test_ldba_drawing_has_dashed_epsilon_and_component_box(a) -> None:
 
 
 def test_case1_reward_machine_by_hand() -> None:
-    rm = RewardMachine(
-        atoms=("b", "y"),
-        states=("(!y U b) & F b", "true", "false"),
-        initial=0,
-        delta=((0, 1, 2, 1), (1, 1, 1, 1), (2, 2, 2, 2)),
-        reward=((-1.0, 20.0, -100.0, 20.0), (0.0,) * 4, (0.0,) * 4),
-        status=(Status.OPEN, Status.DONE, Status.VIOLATED),
-        distance=(1, 0, None),
-        config=RewardConfig(),
-    )
+    rm = case1_rm()
     g = _graph(rm)
     labels = {
         (e.get_source(), e.get_destination()): _unq(e.get("label")) for e in g.get_edges()

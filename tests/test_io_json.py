@@ -8,9 +8,9 @@ import re
 import pytest
 from hypothesis import given, settings
 
-from ltl2rm.automata import DFA, LDBA, Edge, RewardConfig, RewardMachine, Status
+from ltl2rm.automata import DFA, LDBA, Edge, RewardMachine
 from ltl2rm.io_json import from_json, to_json
-from tests.strategies import dfas, ldbas, reward_machines
+from tests.strategies import case1_rm, dfas, ldbas, reward_machines
 
 
 @settings(max_examples=150, deadline=None)
@@ -31,23 +31,8 @@ def test_reward_machine_round_trip(a) -> None:
     assert from_json(to_json(a)) == a
 
 
-def _case1_rm() -> RewardMachine:
-    # (!y U b) & F b over atoms (b, y): letters 0 = {}, 1 = {b}, 2 = {y}, 3 = {b, y}.
-    return RewardMachine(
-        atoms=("b", "y"),
-        states=("(!y U b) & F b", "true", "false"),
-        initial=0,
-        delta=((0, 1, 2, 1), (1, 1, 1, 1), (2, 2, 2, 2)),
-        reward=((-1.0, 20.0, -100.0, 20.0), (0.0,) * 4, (0.0,) * 4),
-        status=(Status.OPEN, Status.DONE, Status.VIOLATED),
-        distance=(1, 0, None),
-        config=RewardConfig(progress=(20.0,)),
-        formula="(!y U b) & F b",
-    )
-
-
 def test_document_by_hand() -> None:
-    doc = json.loads(to_json(_case1_rm()))
+    doc = json.loads(to_json(case1_rm()))
     assert doc["format"] == "ltl2rm/rm" and doc["version"] == 1
     assert doc["atoms"] == ["b", "y"]
     assert doc["status"] == ["open", "done", "violated"]
@@ -63,15 +48,15 @@ def test_document_by_hand() -> None:
 
 
 def test_guard_as_list_of_letters() -> None:
-    doc = json.loads(to_json(_case1_rm()))
+    doc = json.loads(to_json(case1_rm()))
     for e in doc["edges"]:
         g = int(e["guard"], 16)
         e["guard"] = [i for i in range(4) if g >> i & 1]
-    assert from_json(json.dumps(doc)) == _case1_rm()
+    assert from_json(json.dumps(doc)) == case1_rm()
 
 
 def _broken(mutate) -> str:
-    doc = json.loads(to_json(_case1_rm()))
+    doc = json.loads(to_json(case1_rm()))
     mutate(doc)
     return json.dumps(doc)
 
