@@ -71,7 +71,7 @@ from ltl2rm.graph import (
     live_states,
     unique_names,
 )
-from ltl2rm.nba import NBA, TGBA, nba_of, tgba_of
+from ltl2rm.nba import NBA, TGBA, nba_size, nbas_of, tgba_of
 from ltl2rm.parser import as_formula
 
 Moves = list[tuple[int, Guard]]  # (successor, letters); letters on no move have no successor
@@ -97,11 +97,17 @@ def to_ldba(formula: Formula | str) -> LDBA:
         candidates.append(ldba_of_dfa(to_dfa(f)))
     except NotObligationError:
         pass
-    nba = nba_of(f)
-    if nba.is_deterministic:
-        candidates.append(ldba_of_nba(nba, text))
+    nbas = nbas_of(f)
+    deterministic = [a for a in nbas if a.is_deterministic]
+    if deterministic:
+        candidates.append(ldba_of_nba(min(deterministic, key=lambda a: len(a.names)), text))
     if not candidates:
-        candidates = [semi_determinize(nba, text), semi_determinize_tgba(tgba_of(f), text)]
+        # the identity mark order's NBA and the smallest one (the smaller NBA does not always
+        # give the smaller LDBA), and the generalised construction
+        smallest = min(nbas, key=nba_size)
+        tried = [nbas[0]] if smallest is nbas[0] else [nbas[0], smallest]
+        candidates = [semi_determinize(a, text) for a in tried]
+        candidates.append(semi_determinize_tgba(tgba_of(f), text))
     # the smallest; on ties the first (the DFA's residual names read best)
     return min(candidates, key=lambda a: len(a.states))
 

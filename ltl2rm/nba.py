@@ -21,7 +21,12 @@ The translation of Gastin & Oddoux (CAV 2001, "Fast LTL to Buchi automata transl
 3. Degeneralisation by the counter construction: states (S, i), i = number of marks seen in order
    since the last accepting visit; level k (all marks seen) is accepting. The counter restarts
    at 0 on transitions between SCCs and stays 0 inside SCCs that cannot accept (an accepting
-   run ends in one accepting SCC, so only the levels inside it matter).
+   run ends in one accepting SCC, so only the levels inside it matter). The level a run enters
+   an SCC with does not matter either, so a transition into another SCC may go to a copy of its
+   target that already exists, at whatever level (Spot's "level cache"; Babiak, Badie,
+   Duret-Lutz, Kretinsky & Strejcek, SPIN 2013). That, and the order in which the marks are
+   counted, change the size, each way round: `nbas_of` builds the orders (all of them up to 4
+   marks) with and without the cache, and `nba_of` keeps the smallest.
 4. Both automata are reduced by merging bisimilar states (same acceptance, equivalent
    successors letter by letter), which keeps their languages. The graph algorithms (SCCs,
    live states, bisimulation, renaming) are `ltl2rm.graph`'s.
@@ -36,6 +41,7 @@ the (target, marks) order (`_dominated_free`). State sets and mark sets stay int
 from __future__ import annotations
 
 import functools
+import itertools
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
@@ -353,8 +359,12 @@ def _state_name(closure: Closure, root: int, mask: int) -> str:
     return to_spot(closure.clause_formula(mask))
 
 
-def degeneralize(tgba: TGBA) -> NBA:
-    """Step 3: the counter construction (level k = all marks seen = accepting)."""
+def degeneralize(
+    tgba: TGBA, order: Sequence[int] | None = None, level_cache: bool = False
+) -> NBA:
+    """Step 3: the counter construction (level k = all marks seen = accepting), counting the
+    marks in `order` (mark order[0] first; default 0, 1, ..., k - 1); with `level_cache`, a
+    transition into another SCC goes to the first copy of its target made."""
     k = tgba.num_marks
     alg = tgba.alg
     if k == 0:  # no U-subformula: every infinite run accepts
@@ -366,7 +376,9 @@ def degeneralize(tgba: TGBA) -> NBA:
                   alg=alg)
         keep, trimmed = _trim(nba)
         return replace(trimmed, names=tuple(nba.names[s] for s in keep))
-    pairs, rows = _levels(tgba)
+    pairs, rows = _levels(
+        tgba, tuple(order) if order is not None else tuple(range(k)), level_cache
+    )
     acc = frozenset(i for i, (_, level) in enumerate(pairs) if level == k)
     keep, nba = _trim(
         NBA(atoms=tgba.atoms, names=(), initial=0, succ=rows, accepting=acc, alg=alg)
@@ -382,30 +394,39 @@ def degeneralize(tgba: TGBA) -> NBA:
     return replace(nba, names=tuple(names))
 
 
-def _levels(tgba: TGBA) -> tuple[list[tuple[int, int]], tuple[Moves, ...]]:
-    """The reachable (TGBA state, level) pairs of the counter construction and their moves."""
+def _levels(
+    tgba: TGBA, order: tuple[int, ...], level_cache: bool
+) -> tuple[list[tuple[int, int]], tuple[Moves, ...]]:
+    """The reachable (TGBA state, level) pairs of the counter construction and their moves;
+    level j means the marks order[0], ..., order[j - 1] have been seen."""
     k = tgba.num_marks
     # Levels only matter inside accepting SCCs, where an accepting run ends: a transition into
-    # another SCC restarts the count, and SCCs that cannot accept keep level 0 (fewer states).
+    # another SCC restarts the count (or reuses a copy of its target that exists already), and
+    # SCCs that cannot accept keep level 0 (fewer states).
     _, parts, good_scc = tgba.accepting_components()
     scc_id = parts.of
     pairs: list[tuple[int, int]] = [(tgba.initial, 0)]
     index = {pairs[0]: 0}
+    first_copy = {tgba.initial: 0}  # TGBA state -> its first (state, level) pair
     rows: list[Moves] = []
     while len(rows) < len(pairs):
         s, level = pairs[len(rows)]
         start = 0 if level == k else level
         targets = []
         for t, m, g in tgba.succ[s]:
-            j = start if scc_id[t] == scc_id[s] else 0
+            entering = scc_id[t] != scc_id[s]
+            j = 0 if entering else start
             if good_scc[scc_id[t]]:
-                while j < k and m >> j & 1:
+                while j < k and m >> order[j] & 1:
                     j += 1
             else:
                 j = 0
             key = (t, j)
+            if level_cache and entering and key not in index and t in first_copy:
+                key = pairs[first_copy[t]]
             if key not in index:
                 index[key] = len(pairs)
+                first_copy.setdefault(t, len(pairs))
                 pairs.append(key)
             targets.append((index[key], g))
         rows.append(tuple(merge(targets, tgba.alg).items()))
@@ -446,7 +467,40 @@ register_memo(tgba_of.cache_clear)
 
 
 def nba_of(formula: Formula, negate: bool = False, suspension: bool = True) -> NBA:
-    return reduce_nba(degeneralize(tgba_of(formula, negate, suspension)))
+    """The smallest reduced degeneralisation of the TGBA over the orders of its marks (all of
+    them up to `ORDERS_UP_TO` marks, else the rotations of 0, ..., k - 1); ties go to the
+    earliest order tried, the identity first."""
+    return min(nbas_of(formula, negate, suspension), key=nba_size)
+
+
+ORDERS_UP_TO = 4
+
+
+def nbas_of(formula: Formula, negate: bool = False, suspension: bool = True) -> list[NBA]:
+    """The reduced degeneralisations of the formula's TGBA, one per mark order tried, without
+    and with the level cache (step 3), without repeats; the identity order without the cache
+    first."""
+    tgba = tgba_of(formula, negate, suspension)
+    k = tgba.num_marks
+    if k <= ORDERS_UP_TO:
+        orders = list(itertools.permutations(range(k)))
+    else:
+        orders = [tuple((i + r) % k for i in range(k)) for r in range(k)]
+    out: list[NBA] = []
+    seen = set()
+    for cache in (False, True):
+        for order in orders:
+            nba = reduce_nba(degeneralize(tgba, order, cache))
+            key = (nba.initial, nba.succ, nba.accepting)
+            if key not in seen:
+                seen.add(key)
+                out.append(nba)
+    return out
+
+
+def nba_size(nba: NBA) -> tuple[int, int]:
+    """(states, edges): the order `nba_of` minimises."""
+    return len(nba.names), sum(len(row) for row in nba.succ)
 
 
 def reduce_tgba(tgba: TGBA) -> TGBA:

@@ -1,0 +1,85 @@
+"""Degeneralisation with a chosen mark order and the level cache (issue 13, ltl2rm.nba).
+
+Every NBA `nbas_of` builds (each mark order, without and with the level cache) accepts exactly
+the models, checked against the lasso oracle; the order changes the size, and `to_ldba` keeps
+what the smaller NBAs buy on the specification patterns.
+"""
+
+from __future__ import annotations
+
+import itertools
+import random
+import zlib
+from pathlib import Path
+from types import SimpleNamespace
+
+import pytest
+from oracle import ldba_accepts, random_formula, random_lasso, read_formulas, satisfies
+
+from ltl2rm import parse, to_ldba
+from ltl2rm.automata import Edge
+from ltl2rm.nba import NBA, degeneralize, nba_of, nba_size, nbas_of, reduce_nba, tgba_of
+
+DATA = Path(__file__).parent / "data"
+PATTERNS = read_formulas(DATA / "dac_patterns.ltl") + read_formulas(DATA / "p_patterns.ltl")
+
+
+def as_automaton(nba: NBA) -> SimpleNamespace:
+    """The NBA in the shape the oracle reads (edges, no epsilon-moves)."""
+    edges = [Edge(q, t, g) for q, row in enumerate(nba.succ) for t, g in row]
+    return SimpleNamespace(atoms=nba.atoms, initial=nba.initial, edges=edges, epsilon=(),
+                           accepting=nba.accepting)
+
+
+def every_degeneralisation(text: str) -> list[NBA]:
+    tgba = tgba_of(parse(text))
+    return [
+        reduce_nba(degeneralize(tgba, order, cache))
+        for cache in (False, True)
+        for order in itertools.permutations(range(tgba.num_marks))
+    ]
+
+
+def _agree(text: str, nbas: list[NBA], lassos: int, seed: int) -> None:
+    f = parse(text)
+    atoms = sorted(f.atoms())
+    rng = random.Random(seed)
+    autos = [as_automaton(a) for a in nbas]
+    for _ in range(lassos):
+        prefix, loop = random_lasso(rng, atoms)
+        expected = satisfies(f, prefix, loop)
+        for i, a in enumerate(autos):
+            assert ldba_accepts(a, prefix, loop) is expected, (text, i, prefix, loop)
+
+
+@pytest.mark.parametrize("text", [p for p in PATTERNS if tgba_of(parse(p)).num_marks >= 2])
+def test_every_order_with_and_without_the_cache_accepts_the_models(text):
+    _agree(text, every_degeneralisation(text), lassos=40, seed=zlib.crc32(text.encode()))
+
+
+def test_random_formulas_every_order():
+    rng = random.Random(13)
+    checked = 0
+    while checked < 60:
+        f = random_formula(rng, 4)
+        if tgba_of(f).num_marks < 2:
+            continue
+        checked += 1
+        _agree(str(f), every_degeneralisation(str(f)), lassos=15, seed=checked)
+
+
+def test_the_order_changes_the_size_and_nba_of_keeps_the_smallest():
+    # G(a -> F b) & G F c: counting F c's mark first gives 4 states, F b's first 6
+    sizes = sorted({len(a.names) for a in every_degeneralisation("G(a -> F b) & G F c")})
+    assert sizes == [4, 6]
+    assert len(nba_of(parse("G(a -> F b) & G F c")).names) == 4
+    f = parse(PATTERNS[44])  # DAC 45, the largest
+    assert nba_size(nba_of(f)) == min(nba_size(a) for a in nbas_of(f))
+
+
+def test_the_pattern_totals():
+    """The LDBA totals bench/compile.py reports (445 and 98 with the identity order only)."""
+    dac = read_formulas(DATA / "dac_patterns.ltl")
+    p = read_formulas(DATA / "p_patterns.ltl")
+    assert sum(len(to_ldba(t).states) for t in dac) == 425
+    assert sum(len(to_ldba(t).states) for t in p) == 85
