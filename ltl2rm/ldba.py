@@ -97,7 +97,8 @@ def to_ldba(formula: Formula | str) -> LDBA:
         candidates.append(ldba_of_dfa(to_dfa(f)))
     except NotObligationError:
         pass
-    nbas = nbas_of(f)
+    # an obligation has its minimal weak DBA already: its NBA is tried in one order only
+    nbas = nbas_of(f, every_order=not candidates)
     deterministic = [a for a in nbas if a.is_deterministic]
     if deterministic:
         candidates.append(ldba_of_nba(min(deterministic, key=lambda a: len(a.names)), text))

@@ -476,12 +476,16 @@ def nba_of(formula: Formula, negate: bool = False, suspension: bool = True) -> N
 ORDERS_UP_TO = 4
 
 
-def nbas_of(formula: Formula, negate: bool = False, suspension: bool = True) -> list[NBA]:
+def nbas_of(
+    formula: Formula, negate: bool = False, suspension: bool = True, every_order: bool = True
+) -> list[NBA]:
     """The reduced degeneralisations of the formula's TGBA, one per mark order tried, without
     and with the level cache (step 3), without repeats; the identity order without the cache
-    first."""
+    first (and alone unless `every_order`)."""
     tgba = tgba_of(formula, negate, suspension)
     k = tgba.num_marks
+    if not every_order:
+        return [simulation_reduce(reduce_nba(degeneralize(tgba)))]
     if k <= ORDERS_UP_TO:
         orders = list(itertools.permutations(range(k)))
     else:
@@ -495,7 +499,7 @@ def nbas_of(formula: Formula, negate: bool = False, suspension: bool = True) -> 
             if key not in seen:
                 seen.add(key)
                 out.append(nba)
-    return out
+    return [simulation_reduce(a) for a in out]
 
 
 def nba_size(nba: NBA) -> tuple[int, int]:
@@ -557,3 +561,77 @@ def reduce_nba(nba: NBA) -> NBA:
         accepting=frozenset(i for i, r in enumerate(reps) if r in nba.accepting),
         alg=alg,
     )
+
+
+def direct_simulation(nba: NBA) -> list[int]:
+    """`sim[q]`: the states that directly simulate q, as a bitmask (q's own bit included).
+
+    s simulates q when s is accepting if q is, and every move of q, on each of its letters, is
+    matched by a move of s on that letter to a state that simulates q's target (Dill, Hu &
+    Wong, CAV 1991; Etessami, Wilke & Schuller, SIAM J. Comput. 2005). The greatest such
+    relation, by refinement from the acceptance condition; letters are handled as guards."""
+    alg, n = nba.alg, len(nba.names)
+    acc = nba.accepting
+    sim = [sum(1 << s for s in range(n) if q not in acc or s in acc) for q in range(n)]
+    changed = True
+    while changed:
+        changed = False
+        for q in range(n):
+            for s in bits(sim[q] & ~(1 << q)):
+                for r, g in nba.succ[q]:
+                    cover = alg.false
+                    for r2, g2 in nba.succ[s]:
+                        if sim[r] >> r2 & 1:
+                            cover = cover | g2
+                    if g & alg.neg(cover) != alg.false:
+                        sim[q] &= ~(1 << s)
+                        changed = True
+                        break
+    return sim
+
+
+def simulation_reduce(nba: NBA) -> NBA:
+    """Direct-simulation reduction (Somenzi & Bloem, CAV 2000; Bustan & Grumberg 2003): a move
+    to r is dropped on the letters where the same state moves to a bigger brother s of r (s
+    simulates r, strictly or, among equivalent ones, s has the smaller number), then states
+    that simulate each other are merged, each into the first one a BFS from the initial state
+    meets. Both keep the language, and neither adds a move, so a deterministic state stays
+    deterministic."""
+    alg, n = nba.alg, len(nba.names)
+    sim = direct_simulation(nba)
+
+    def bigger(s: int, r: int) -> bool:
+        return s != r and bool(sim[r] >> s & 1) and (not sim[s] >> r & 1 or s < r)
+
+    succ = []
+    for row in nba.succ:
+        kept = []
+        for r, g in row:
+            for s, h in row:
+                if bigger(s, r):
+                    g = g & alg.neg(h)
+            if g != alg.false:
+                kept.append((r, g))
+        succ.append(tuple(kept))
+    pruned = replace(nba, succ=tuple(succ))
+    sim = direct_simulation(pruned)
+    block = [min(bits(sim[q] & _simulated_by(sim, q))) for q in range(n)]
+    reps = quotient_order(block, nba.initial, lambda q: [t for t, _ in succ[q]])
+    if len(reps) == n:
+        return pruned
+    new_of = {block[r]: i for i, r in enumerate(reps)}
+    return NBA(
+        atoms=nba.atoms,
+        names=tuple(nba.names[r] for r in reps),
+        initial=0,
+        succ=tuple(
+            tuple(merge([(new_of[block[t]], g) for t, g in succ[r]], alg).items()) for r in reps
+        ),
+        accepting=frozenset(i for i, r in enumerate(reps) if r in nba.accepting),
+        alg=alg,
+    )
+
+
+def _simulated_by(sim: list[int], q: int) -> int:
+    """The states q simulates, as a bitmask."""
+    return sum(1 << r for r in range(len(sim)) if sim[r] >> q & 1)

@@ -1,8 +1,10 @@
-"""Degeneralisation with a chosen mark order and the level cache (issue 13, ltl2rm.nba).
+"""Degeneralisation with a chosen mark order and the level cache, and the direct-simulation
+reduction (issue 13, ltl2rm.nba).
 
-Every NBA `nbas_of` builds (each mark order, without and with the level cache) accepts exactly
-the models, checked against the lasso oracle; the order changes the size, and `to_ldba` keeps
-what the smaller NBAs buy on the specification patterns.
+Every NBA `nbas_of` builds (each mark order, without and with the level cache, then reduced by
+simulation) accepts exactly the models, checked against the lasso oracle; the simulation is
+checked on an automaton small enough to work out by hand; the order changes the size, and
+`to_ldba` keeps what the smaller NBAs buy on the specification patterns.
 """
 
 from __future__ import annotations
@@ -18,7 +20,18 @@ from oracle import ldba_accepts, random_formula, random_lasso, read_formulas, sa
 
 from ltl2rm import parse, to_ldba
 from ltl2rm.automata import Edge
-from ltl2rm.nba import NBA, degeneralize, nba_of, nba_size, nbas_of, reduce_nba, tgba_of
+from ltl2rm.boolean import alphabet
+from ltl2rm.nba import (
+    NBA,
+    degeneralize,
+    direct_simulation,
+    nba_of,
+    nba_size,
+    nbas_of,
+    reduce_nba,
+    simulation_reduce,
+    tgba_of,
+)
 
 DATA = Path(__file__).parent / "data"
 PATTERNS = read_formulas(DATA / "dac_patterns.ltl") + read_formulas(DATA / "p_patterns.ltl")
@@ -32,12 +45,14 @@ def as_automaton(nba: NBA) -> SimpleNamespace:
 
 
 def every_degeneralisation(text: str) -> list[NBA]:
+    """Each order, without and with the cache, before and after the simulation reduction."""
     tgba = tgba_of(parse(text))
-    return [
+    plain = [
         reduce_nba(degeneralize(tgba, order, cache))
         for cache in (False, True)
         for order in itertools.permutations(range(tgba.num_marks))
     ]
+    return plain + [simulation_reduce(a) for a in plain]
 
 
 def _agree(text: str, nbas: list[NBA], lassos: int, seed: int) -> None:
@@ -70,7 +85,8 @@ def test_random_formulas_every_order():
 
 def test_the_order_changes_the_size_and_nba_of_keeps_the_smallest():
     # G(a -> F b) & G F c: counting F c's mark first gives 4 states, F b's first 6
-    sizes = sorted({len(a.names) for a in every_degeneralisation("G(a -> F b) & G F c")})
+    tgba = tgba_of(parse("G(a -> F b) & G F c"))
+    sizes = sorted({len(reduce_nba(degeneralize(tgba, o)).names) for o in [(0, 1), (1, 0)]})
     assert sizes == [4, 6]
     assert len(nba_of(parse("G(a -> F b) & G F c")).names) == 4
     f = parse(PATTERNS[44])  # DAC 45, the largest
@@ -81,5 +97,30 @@ def test_the_pattern_totals():
     """The LDBA totals bench/compile.py reports (445 and 98 with the identity order only)."""
     dac = read_formulas(DATA / "dac_patterns.ltl")
     p = read_formulas(DATA / "p_patterns.ltl")
-    assert sum(len(to_ldba(t).states) for t in dac) == 425
-    assert sum(len(to_ldba(t).states) for t in p) == 85
+    assert sum(len(to_ldba(t).states) for t in dac) == 401
+    assert sum(len(to_ldba(t).states) for t in p) == 79
+
+
+def _hand_nba() -> NBA:
+    """0 -true-> 1, 0 -a-> 2; 1 accepting, loops on true; 2 accepting, loops on a.
+
+    1 simulates 2 (both accepting; 2's loop on a is matched by 1's loop), 2 does not simulate
+    1 (1 moves on !a, 2 cannot); 1 simulates 0 as well (1's loop matches both of 0's moves),
+    and 0 simulates neither (it is not accepting)."""
+    alg = alphabet(1)
+    a = alg.var(0)
+    return NBA(atoms=("a",), names=("q0", "q1", "q2"), initial=0,
+               succ=(((1, alg.true), (2, a)), ((1, alg.true),), ((2, a),)),
+               accepting=frozenset({1, 2}), alg=alg)
+
+
+def test_direct_simulation_by_hand():
+    sim = direct_simulation(_hand_nba())
+    assert sim == [0b011, 0b010, 0b110]  # q0 by q0, q1; q1 by q1; q2 by q1, q2
+
+
+def test_the_move_to_the_little_brother_goes_and_its_state_with_it():
+    out = simulation_reduce(_hand_nba())
+    assert out.names == ("q0", "q1")
+    assert [[t for t, _ in row] for row in out.succ] == [[1], [1]]
+    assert out.accepting == frozenset({1})

@@ -10,7 +10,7 @@ from strategies import formulas, lassos
 
 from ltl2rm import LDBA, parse, to_ldba
 from ltl2rm.automata import all_letters_guard
-from ltl2rm.nba import nba_of, tgba_of
+from ltl2rm.nba import degeneralize, nba_of, reduce_nba, tgba_of
 from ltl2rm.ldba import semi_determinize, semi_determinize_tgba
 
 A = frozenset({"a"})
@@ -124,8 +124,11 @@ def test_generalized_breakpoint_names_levels():
 
 def test_semi_determinize_names_and_shape():
     # G F (a & X F b): the NBA is nondeterministic inside its accepting SCC -> breakpoints
-    # (without the suspension rewrites of issue 13, which make it G F a & G F b)
-    ldba = semi_determinize(nba_of(parse("G F (a & X F b)"), suspension=False))
+    # (without the suspension rewrites of issue 13, which make it G F a & G F b, and without
+    # the simulation reduction, which makes that SCC deterministic)
+    plain = reduce_nba(degeneralize(tgba_of(parse("G F (a & X F b)"), suspension=False)))
+    assert not plain.is_deterministic
+    ldba = semi_determinize(plain)
     check_shape(ldba)
     assert ldba.epsilon
     init = [ldba.states[q] for q in range(len(ldba.states)) if q not in ldba.accepting_component]
