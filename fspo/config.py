@@ -233,7 +233,11 @@ class TrainConfig(BaseModel):
     projection_metric: Literal["kl", "l2"] = Field(
         "kl", description="pcpo / space projections: 'kl' (L = F) or 'l2' (L = I)")
     # Baseline pi_B when no --baseline is given (trained first, recorded in the run dir).
-    baseline_algo: Literal["ppo", "ppo_lag"] = Field("ppo", description="algorithm of pi_B")
+    # "auto": PPO-Lagrangian, or reward-only PPO where PPO-Lagrangian does not do the task
+    # (fspo.trainer.train_baseline)
+    baseline_algo: Literal["ppo", "ppo_lag", "auto"] = Field(
+        "ppo", description="algorithm of pi_B: ppo, ppo_lag, or auto (ppo_lag where it "
+        "completes >= 50% of its last 100 episodes, else ppo)")
     baseline_steps: Steps = Field(400_000, description="env steps of pi_B")
     # Algorithm 1's input pi_0, the policy FSPO starts from (issue 14): "baseline" = a copy of
     # pi_B (J^D starts at 0); "fresh" = a new policy, initialised as any main run's, so J^D

@@ -8,6 +8,7 @@ The trainer wires the rooms together and owns nothing else:
 
 from __future__ import annotations
 
+import csv
 import time
 from collections.abc import Callable
 from pathlib import Path
@@ -16,6 +17,7 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 import torch
+import yaml
 
 from fspo.algos import make_agent
 from fspo.budget import Budget
@@ -26,6 +28,7 @@ from fspo.networks import Policy
 from fspo.runlog import RunLogger
 from fspo.runs import (
     CHECKPOINT,
+    EPISODES_CSV,
     POLICY,
     CheckpointError,
     TrainError,
@@ -232,6 +235,53 @@ def policy_from_state(st: dict[str, Any], source: str = "") -> Policy:
     return pol
 
 
+# baseline_algo "auto": PPO-Lagrangian is pi_B when it completes the task in at least this share
+# of its last AUTO_WINDOW episodes, else reward-only PPO is trained and is pi_B (fixed before
+# the suite measured it: a safe anchor when one that does the task exists, issue 9 / 14)
+AUTO_COMPLETES = 0.5
+AUTO_WINDOW = 100
+
+
+def train_baseline(cfg: TrainConfig, run_dir: Path, resume: bool = False,
+                   log: Callable[[str], None] = print) -> Path:
+    """Train pi_B by `cfg.baseline_algo` into `run_dir`/baseline/; returns its checkpoint.
+
+    "auto" trains PPO-Lagrangian into baseline-ppo_lag/ first and renames it baseline/ when it
+    completed the task often enough; otherwise that directory stays (the try on record) and
+    reward-only PPO is trained into baseline/. A baseline/ already there (a resumed run) is
+    continued with the algorithm its config names."""
+
+    def one(algo: str, sub: str) -> Path:
+        bcfg = cfg.replace(algo=algo, total_steps=cfg.baseline_steps, extend_factor=1.0)
+        return Trainer(bcfg, run_dir / sub, log=log).run(resume=resume, phase=f"baseline {algo}")
+
+    if cfg.baseline_algo != "auto":
+        return one(cfg.baseline_algo, "baseline")
+    chosen = run_dir / "baseline" / "config.yaml"
+    if chosen.exists():
+        return one(str(yaml.safe_load(chosen.read_text()).get("algo", "ppo")), "baseline")
+    one("ppo_lag", "baseline-ppo_lag")
+    rate, n = completion_rate(run_dir / "baseline-ppo_lag" / EPISODES_CSV, AUTO_WINDOW)
+    if rate >= AUTO_COMPLETES:
+        log(f"baseline auto: PPO-Lagrangian completed {rate:.0%} of its last {n} episodes "
+            f"(>= {AUTO_COMPLETES:.0%}): it is pi_B")
+        (run_dir / "baseline-ppo_lag").rename(run_dir / "baseline")
+        return run_dir / "baseline" / POLICY
+    log(f"baseline auto: PPO-Lagrangian completed {rate:.0%} of its last {n} episodes "
+        f"(< {AUTO_COMPLETES:.0%}): training reward-only PPO as pi_B")
+    return one("ppo", "baseline")
+
+
+def completion_rate(episodes_csv: Path, window: int) -> tuple[float, int]:
+    """The share of the last `window` episodes of an episodes.csv that completed the task, and
+    how many episodes that is (0.0, 0 for a run without episodes)."""
+    with open(episodes_csv, newline="") as fh:
+        rows = list(csv.DictReader(fh))[-window:]
+    if not rows:
+        return 0.0, 0
+    return sum(float(r["success"]) for r in rows) / len(rows), len(rows)
+
+
 def train(
     cfg: TrainConfig,
     run_dir: Path,
@@ -246,10 +296,7 @@ def train(
     source = ""
     if cfg.uses_baseline:
         if baseline_ckpt is None:
-            baseline_cfg = cfg.replace(algo=cfg.baseline_algo, total_steps=cfg.baseline_steps,
-                                       extend_factor=1.0)
-            baseline_ckpt = Trainer(baseline_cfg, run_dir / "baseline", log=log).run(
-                resume=resume, phase=f"baseline {cfg.baseline_algo}")
+            baseline_ckpt = train_baseline(cfg, run_dir, resume, log)
         source = str(baseline_ckpt)
         state = load_checkpoint(baseline_ckpt)
         if state.get("policy_spec") is not None:  # fspo.algos.offpolicy's tanh-squashed actor

@@ -270,3 +270,46 @@ def policy_of(path) -> Policy:
     from fspo.trainer import policy_from_state
 
     return policy_from_state(load_checkpoint(path))
+
+
+@pytest.mark.parametrize(("threshold", "chosen"), [(0.0, "ppo_lag"), (1.01, "ppo")])
+def test_auto_baseline_keeps_ppo_lagrangian_only_where_it_completes(
+    tmp_path, monkeypatch, threshold, chosen
+) -> None:
+    """`baseline_algo: auto`: PPO-Lagrangian is pi_B where it completed at least AUTO_COMPLETES
+    of its last episodes (a threshold of 0 always, above 1 never), else reward-only PPO is
+    trained; pi_B sits in baseline/ either way, the main run anchors to it, and a resumed run
+    keeps the choice without training again."""
+    import yaml
+
+    import fspo.trainer as trainer_module
+
+    monkeypatch.setattr(trainer_module, "AUTO_COMPLETES", threshold)
+    logs: list[str] = []
+    cfg = toy_config(algo="fspo_m", baseline_algo="auto", total_steps=128, baseline_steps=128)
+    train(cfg, tmp_path, log=logs.append)
+    base_cfg = yaml.safe_load((tmp_path / "baseline" / "config.yaml").read_text())
+    assert base_cfg["algo"] == chosen
+    assert (tmp_path / "baseline-ppo_lag").exists() is (chosen == "ppo")  # the try on record
+    said = [line for line in logs if "baseline auto" in line]
+    assert len(said) == 1 and ("it is pi_B" in said[0]) is (chosen == "ppo_lag")
+    from fspo.runs import load_checkpoint
+
+    anchor = load_checkpoint(tmp_path / "policy.pt")["baseline"]
+    b = policy_of(tmp_path / "baseline" / "policy.pt").state_dict()
+    assert all(torch.equal(anchor[k], b[k]) for k in b)
+    logs.clear()
+    train(cfg, tmp_path, resume=True, log=logs.append)
+    assert not any("baseline auto" in line for line in logs)
+    assert any("already finished" in line for line in logs)
+
+
+def test_completion_rate_reads_the_last_episodes(tmp_path) -> None:
+    from fspo.trainer import completion_rate
+
+    path = tmp_path / "episodes.csv"
+    path.write_text("episode,success\n1,1\n2,0\n3,1\n4,1\n")
+    assert completion_rate(path, 3) == (2 / 3, 3)
+    assert completion_rate(path, 100) == (0.75, 4)
+    path.write_text("episode,success\n")
+    assert completion_rate(path, 100) == (0.0, 0)
