@@ -20,6 +20,9 @@ leaves out the geodesic distance fields (one per target region, keeping out of t
 forbidden on the way to it, fspo.arena.geometry.DistanceField: the arena's share, not the
 compiler's).
 
+A third table times `fspo compile` of the patrol formula `G F p0 & ... & G F pn-1` (no DFA: its
+LDBA), where an edge per set of marks still makes the size 2^n (`--patrol 6 8 10 12`).
+
 Targets (issue 13): the sequence at 20 atoms < 1 s and at 30 atoms < 5 s in one
 `fspo compile` process; the 20-region task from YAML to a stepping env < 2 s. The issue's
 reference (Spot 2.12, `ltl2tgba -D`, measured there; Spot is not installed here): 0.010 s at
@@ -109,6 +112,22 @@ def compile_row(n: int) -> dict[str, float]:
             "assumed": assumed, "assumed_cpu": assumed_cpu}
 
 
+def patrol(n: int, prefix: str = "p") -> str:
+    """Visit each of n regions again and again: `G F p0 & ... & G F p(n-1)`."""
+    return " & ".join(f"G F {prefix}{i}" for i in range(n))
+
+
+def patrol_row(n: int) -> dict[str, float]:
+    """`fspo compile` of the patrol formula (its LDBA: no finite prefix decides it)."""
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    fspo = Path(sys.executable).with_name("fspo")
+    before = _children_cpu()
+    t0 = time.perf_counter()
+    subprocess.run([str(fspo), "compile", patrol(n)], check=True, env=env,
+                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    return {"wall": time.perf_counter() - t0, "cpu": _children_cpu() - before}
+
+
 def _children_cpu() -> float:
     usage = resource.getrusage(resource.RUSAGE_CHILDREN)
     return usage.ru_utime + usage.ru_stime
@@ -144,6 +163,7 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--atoms", type=int, nargs="*", default=[8, 10, 12, 14, 20, 30])
     ap.add_argument("--regions", type=int, nargs="*", default=[20])
+    ap.add_argument("--patrol", type=int, nargs="*", default=[6, 8, 10, 12])
     args = ap.parse_args()
     if args.atoms:
         print(f"{'atoms':>5} {'RM states':>9} {'fspo compile':>13} {'(its CPU)':>10} "
@@ -160,6 +180,11 @@ def main() -> int:
                 row = env_row(n, options)
                 print(f"{n:7} {row['atoms']:5} {row['states']:9} {row['env']:20.2f}s "
                       f"{row['cpu']:9.2f}s {row['imports']:9.2f}s  {options or 'defaults'}")
+    if args.patrol:
+        print(f"\n{'patrol':>6} {'fspo compile':>13} {'(its CPU)':>10}  (G F p0 & ... & G F pn-1)")
+        for n in args.patrol:
+            row = patrol_row(n)
+            print(f"{n:6} {row['wall']:12.2f}s {row['cpu']:9.2f}s")
     load = os.getloadavg()[0]
     print(f"\n(load average {load:.1f} on {os.cpu_count()} cores while measuring)")
     return 0

@@ -49,6 +49,7 @@ from ltl2rm.ast import Formula, to_spot
 from ltl2rm.boolean import Booleans, Guard, alphabet, merge, register_memo
 from ltl2rm.closure import (
     K_AND,
+    ID_FALSE,
     K_FALSE,
     K_LIT,
     K_OR,
@@ -317,6 +318,22 @@ def _explore(
     """The reachable TGBA states (masks of alternating states) and their moves (step 2)."""
     alt = Alternating(closure, alg)
     marking = _Marking(alt, u_nodes)
+    # A U-node u next to its G u (= false R u) is absorbed: G u renews u at every step, so in a
+    # run that makes the same choice for both copies of u (which loses nothing: the very weak
+    # automaton's acceptance game is won positionally) u is pending exactly when it was just
+    # put off. So u leaves the target once its mark is known (the mark is the same either way:
+    # u's fulfilment fits in the target), and G F p0 & ... & G F pk has one state, not 2^k.
+    absorbed = [
+        (1 << n, 1 << closure.args[n][1]) for n in closure.subformulas(root)
+        if closure.kind[n] == K_R and closure.args[n][0] == ID_FALSE
+        and closure.kind[closure.args[n][1]] == K_U
+    ]
+
+    def absorb(mask: int) -> int:
+        for g_bit, u_bit in absorbed:
+            if mask & g_bit:
+                mask &= ~u_bit
+        return mask
 
     def step(mask: int) -> list[MarkedMove]:
         # Targets are not pruned before their marks are known: a larger target can carry more
@@ -326,9 +343,12 @@ def _explore(
             targets = list(merge(product(targets, alt.delta(q), alg), alg).items())
             if not targets:
                 return []
-        return _dominated_free([o for t, g in targets for o in marking(t, g)], alg)
+        options = [o for t, g in targets for o in marking(t, g)]
+        if absorbed:
+            options = [(absorb(t), m, g) for t, m, g in options]
+        return _dominated_free(options, alg)
 
-    init_dnf = alt.dnf(root)
+    init_dnf = tuple(absorb(c) for c in alt.dnf(root))
     # a disjunction starts from one pseudo-initial state (-1) with the union of the clauses' moves
     masks: list[int] = [init_dnf[0] if len(init_dnf) == 1 else -1]
     index = {masks[0]: 0}
