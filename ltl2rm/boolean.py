@@ -427,6 +427,9 @@ def partition(items: Sequence[tuple[int, Guard]], alg: Booleans) -> list[tuple[i
     result the pairs (union of the masks of the items that hold, the letters where exactly
     those hold), the guards non-empty and pairwise disjoint, covering every letter (mask 0
     where no item holds). The symbolic form of "for each letter, the set of moves it takes"."""
+    disjoint = _disjoint_split(items, alg)
+    if disjoint is not None:
+        return disjoint
     pieces: dict[int, Guard] = {0: alg.true}
     for mask, g in items:
         if g == alg.false:
@@ -444,6 +447,23 @@ def partition(items: Sequence[tuple[int, Guard]], alg: Booleans) -> list[tuple[i
                 split[m] = split[m] | p if m in split else p
         pieces = split
     return list(pieces.items())
+
+
+def _disjoint_split(items: Sequence[tuple[int, Guard]], alg: Booleans
+                    ) -> list[tuple[int, Guard]] | None:
+    """`partition` where no letter is in two items' guards (one pass, as for the 2^k targets of
+    k independent obligations), else None; the pieces in the order `partition` gives them."""
+    seen = alg.false
+    out: dict[int, Guard] = {}
+    for mask, g in items:
+        if g == alg.false:
+            continue
+        if seen & g != alg.false:
+            return None
+        seen = seen | g
+        out[mask] = out[mask] | g if mask in out else g
+    rest = alg.neg(seen)
+    return list(out.items()) + ([(0, rest)] if rest != alg.false else [])
 
 
 def merge(pairs: Sequence[tuple[Hashable, Guard]], alg: Booleans) -> dict[Any, Guard]:

@@ -82,8 +82,8 @@ def minimal_moves(pairs: Sequence[tuple[int, Guard]], alg: Booleans) -> list[tup
     merged. (A subset dropped on a letter by a smaller one is dropped with it, so comparing
     with the subsets' guards before pruning is enough.)"""
     merged = sorted(merge(pairs, alg).items(), key=lambda p: (p[0].bit_count(), p[0]))
-    if len(merged) < 2:
-        return merged
+    if len(merged) < 2 or _pairwise_disjoint([g for _, g in merged], alg):
+        return merged  # no letter has two targets
     out = []
     for t, g in merged:
         for s, h in merged:
@@ -96,6 +96,15 @@ def minimal_moves(pairs: Sequence[tuple[int, Guard]], alg: Booleans) -> list[tup
         if g != alg.false:
             out.append((t, g))
     return out
+
+
+def _pairwise_disjoint(guards: Sequence[Guard], alg: Booleans) -> bool:
+    seen = alg.false
+    for g in guards:
+        if seen & g != alg.false:
+            return False
+        seen = seen | g
+    return True
 
 
 def product(left: Sequence[tuple[int, Guard]], right: Sequence[tuple[int, Guard]], alg: Booleans
@@ -245,13 +254,24 @@ def _dominated_free(options: Sequence[MarkedMove], alg: Booleans) -> list[Marked
         merge([((t, m), g) for t, m, g in options], alg).items(),
         key=lambda o: (o[0][0].bit_count(), -o[0][1].bit_count(), o[0]),
     )
+    # grouped by target; a target whose options are taken on disjoint letters (2^k of them for
+    # k absorbed U-nodes, one per set of marks) has none dominated by another of its own
+    groups: dict[int, list[tuple[int, Guard]]] = {}
+    for (t, m), g in merged:
+        groups.setdefault(t, []).append((m, g))
+    disjoint = {t: _pairwise_disjoint([g for _, g in ms], alg) for t, ms in groups.items()}
     out: list[MarkedMove] = []
     for (t, m), g in merged:
-        for (t2, m2), h in merged:
-            if (t2, m2) != (t, m) and not t2 & ~t and not m & ~m2:
-                g = g & ~h
-                if g == alg.false:
-                    break
+        for t2, members in groups.items():
+            if t2 & ~t or (t2 == t and disjoint[t]):
+                continue
+            for m2, h in members:
+                if (t2, m2) != (t, m) and not m & ~m2:
+                    g = g & ~h
+                    if g == alg.false:
+                        break
+            if g == alg.false:
+                break
         if g != alg.false:
             out.append((t, m, g))
     return out
@@ -488,8 +508,8 @@ register_memo(tgba_of.cache_clear)
 
 def nba_of(formula: Formula, negate: bool = False, suspension: bool = True) -> NBA:
     """The smallest reduced degeneralisation of the TGBA over the orders of its marks (all of
-    them up to `ORDERS_UP_TO` marks, else the rotations of 0, ..., k - 1); ties go to the
-    earliest order tried, the identity first."""
+    them up to `ORDERS_UP_TO` marks, else 0, ..., k - 1 only); ties go to the earliest order
+    tried, the identity first."""
     return min(nbas_of(formula, negate, suspension), key=nba_size)
 
 
@@ -506,10 +526,7 @@ def nbas_of(
     k = tgba.num_marks
     if not every_order:
         return [simulation_reduce(reduce_nba(degeneralize(tgba)))]
-    if k <= ORDERS_UP_TO:
-        orders = list(itertools.permutations(range(k)))
-    else:
-        orders = [tuple((i + r) % k for i in range(k)) for r in range(k)]
+    orders = list(itertools.permutations(range(k))) if k <= ORDERS_UP_TO else [tuple(range(k))]
     out: list[NBA] = []
     seen = set()
     for cache in (False, True):
