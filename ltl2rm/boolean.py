@@ -145,6 +145,12 @@ def _manager() -> Any:
         from dd import autoref as backend
     bdd = backend.BDD()
     bdd.configure(reordering=False)
+    if backend.__name__ == "dd.cudd":
+        # CUDD's garbage collection stopped the process now and then in the test suite
+        # ("cuddGarbageCollect: problem in table 0, dead count != deleted": a node released
+        # once too often, somewhere between dd and CUDD). The compiler's diagrams are small, so
+        # they are kept: nothing is collected, nothing can be collected twice.
+        bdd.configure(garbage_collection=False)
     # The manager lives as long as the process: at shutdown the garbage collector may free it
     # before the last guards of some cycle, and CUDD's manager then prints "Still n nodes
     # referenced upon shutdown" from its destructor. One reference that is never released
