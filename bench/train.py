@@ -80,8 +80,10 @@ def run_one(task: str, algo: str, seed: int, steps: int, baseline_steps: int, en
     """One `fspo train` run in a subprocess, and its figures (or the error) as one row."""
     config_path = out.with_suffix(".yaml")
     config_path.parent.mkdir(parents=True, exist_ok=True)
-    # Table I's protocol is a fixed budget: no extension past it (fspo.budget) unless asked
+    # Table I's protocol is a fixed budget: no extension past it (fspo.budget) unless asked,
+    # and a reward-only PPO pi_B (the runs measured before baseline_algo "auto") unless asked
     fixed = "" if "extend_factor" in extra else "extend_factor: 1\n"
+    fixed += "" if "baseline_algo" in extra else "baseline_algo: ppo\n"
     config_path.write_text(f"baseline_steps: {baseline_steps}\n{fixed}{extra}")
     # a finished baseline run to reuse (FSPO only: the others train without one)
     reused = baseline if VARIANTS[algo].uses_baseline else None

@@ -234,9 +234,10 @@ class TrainConfig(BaseModel):
         "kl", description="pcpo / space projections: 'kl' (L = F) or 'l2' (L = I)")
     # Baseline pi_B when no --baseline is given (trained first, recorded in the run dir).
     # "auto": PPO-Lagrangian, or reward-only PPO where PPO-Lagrangian does not do the task
-    # (fspo.trainer.train_baseline)
+    # (fspo.trainer.train_baseline); the default since the generated suite measured it against
+    # "ppo" (README, the suite; "ppo" was the default before, and Table I keeps it)
     baseline_algo: Literal["ppo", "ppo_lag", "auto"] = Field(
-        "ppo", description="algorithm of pi_B: ppo, ppo_lag, or auto (ppo_lag where it "
+        "auto", description="algorithm of pi_B: ppo, ppo_lag, or auto (ppo_lag where it "
         "completes >= 50% of its last 100 episodes, else ppo)")
     baseline_steps: Steps = Field(400_000, description="env steps of pi_B")
     # Algorithm 1's input pi_0, the policy FSPO starts from (issue 14): "baseline" = a copy of

@@ -10,6 +10,7 @@ count_baseline: true
 config:
   baseline_steps: 6000
   extend_factor: 1   # Table I's fixed budget: no extension past it (fspo.budget)
+  baseline_algo: ppo   # a reward-only PPO pi_B, as in the runs measured before "auto"
   vector: sync
   checkpoint_every: 2
 variants:

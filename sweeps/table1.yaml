@@ -20,6 +20,7 @@ count_baseline: true
 config:
   baseline_steps: 300000
   extend_factor: 1   # Table I's fixed budget: no extension past it (fspo.budget)
+  baseline_algo: ppo   # a reward-only PPO pi_B, as in the runs measured before "auto"
   vector: sync   # each trial one core; Ray runs as many trials as there are cores
 variants:
   # the learner's aids (the defaults): the guide observation (the direction and length of the
