@@ -520,12 +520,13 @@ def nbas_of(
     formula: Formula, negate: bool = False, suspension: bool = True, every_order: bool = True
 ) -> list[NBA]:
     """The reduced degeneralisations of the formula's TGBA, one per mark order tried, without
-    and with the level cache (step 3), without repeats; the identity order without the cache
-    first (and alone unless `every_order`)."""
+    and with the level cache (step 3), without repeats, each then reduced by simulation; the
+    identity order without the cache first. Unless `every_order`, that one alone, without the
+    simulation (the obligations' way: their weak DBA is built anyway)."""
     tgba = tgba_of(formula, negate, suspension)
     k = tgba.num_marks
     if not every_order:
-        return [simulation_reduce(reduce_nba(degeneralize(tgba)))]
+        return [reduce_nba(degeneralize(tgba))]
     orders = list(itertools.permutations(range(k))) if k <= ORDERS_UP_TO else [tuple(range(k))]
     out: list[NBA] = []
     seen = set()
