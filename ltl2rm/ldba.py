@@ -6,7 +6,9 @@ The pipeline (issue 2):
    {true, false, p, !p, &, |, X, U, R}.
 2. LTL -> generalized Buchi -> Buchi (`ltl2rm.nba`): the very weak alternating automaton
    translation of Gastin & Oddoux, "Fast LTL to Buchi automata translation", CAV 2001, then
-   degeneralisation by the counter construction.
+   degeneralisation by the counter construction, in every order of the marks (up to 4) with and
+   without the level cache, each reduced by direct simulation (`ltl2rm.nba.nbas_of`); the
+   identity order's NBA and the smallest are both semi-determinised below.
 3. Buchi -> LDBA by the breakpoint semi-determinisation of Courcoubetis & Yannakakis
    ("Verifying temporal properties of finite-state probabilistic programs", FOCS 1988; JACM
    1995), as used by Seminator (Blahoudek et al., CAV 2017/2020) and by Hahn et al. (TACAS 2015)
