@@ -459,17 +459,22 @@ def _disjoint_split(items: Sequence[tuple[int, Guard]], alg: Booleans
                     ) -> list[tuple[int, Guard]] | None:
     """`partition` where no letter is in two items' guards (one pass, as for the 2^k targets of
     k independent obligations), else None; the pieces in the order `partition` gives them."""
-    seen = alg.false
-    out: dict[int, Guard] = {}
-    for mask, g in items:
-        if g == alg.false:
-            continue
-        if seen & g != alg.false:
-            return None
-        seen = seen | g
-        out[mask] = out[mask] | g if mask in out else g
-    rest = alg.neg(seen)
+    guards = [g for _, g in items if g != alg.false]
+    if not pairwise_disjoint(guards, alg):
+        return None
+    out = merge(list(items), alg)
+    rest = alg.neg(merge([(0, g) for g in guards], alg).get(0, alg.false))
     return list(out.items()) + ([(0, rest)] if rest != alg.false else [])
+
+
+def pairwise_disjoint(guards: Sequence[Guard], alg: Booleans) -> bool:
+    """No letter lies in two of the guards."""
+    seen = alg.false
+    for g in guards:
+        if seen & g != alg.false:
+            return False
+        seen = seen | g
+    return True
 
 
 def merge(pairs: Sequence[tuple[Hashable, Guard]], alg: Booleans) -> dict[Any, Guard]:

@@ -46,7 +46,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
 from ltl2rm.ast import Formula, to_spot
-from ltl2rm.boolean import Booleans, Guard, alphabet, merge, register_memo
+from ltl2rm.boolean import Booleans, Guard, alphabet, merge, pairwise_disjoint, register_memo
 from ltl2rm.closure import (
     K_AND,
     ID_FALSE,
@@ -82,7 +82,7 @@ def minimal_moves(pairs: Sequence[tuple[int, Guard]], alg: Booleans) -> list[tup
     merged. (A subset dropped on a letter by a smaller one is dropped with it, so comparing
     with the subsets' guards before pruning is enough.)"""
     merged = sorted(merge(pairs, alg).items(), key=lambda p: (p[0].bit_count(), p[0]))
-    if len(merged) < 2 or _pairwise_disjoint([g for _, g in merged], alg):
+    if len(merged) < 2 or pairwise_disjoint([g for _, g in merged], alg):
         return merged  # no letter has two targets
     out = []
     for t, g in merged:
@@ -96,15 +96,6 @@ def minimal_moves(pairs: Sequence[tuple[int, Guard]], alg: Booleans) -> list[tup
         if g != alg.false:
             out.append((t, g))
     return out
-
-
-def _pairwise_disjoint(guards: Sequence[Guard], alg: Booleans) -> bool:
-    seen = alg.false
-    for g in guards:
-        if seen & g != alg.false:
-            return False
-        seen = seen | g
-    return True
 
 
 def product(left: Sequence[tuple[int, Guard]], right: Sequence[tuple[int, Guard]], alg: Booleans
@@ -259,7 +250,7 @@ def _dominated_free(options: Sequence[MarkedMove], alg: Booleans) -> list[Marked
     groups: dict[int, list[tuple[int, Guard]]] = {}
     for (t, m), g in merged:
         groups.setdefault(t, []).append((m, g))
-    disjoint = {t: _pairwise_disjoint([g for _, g in ms], alg) for t, ms in groups.items()}
+    disjoint = {t: pairwise_disjoint([g for _, g in ms], alg) for t, ms in groups.items()}
     out: list[MarkedMove] = []
     for (t, m), g in merged:
         for t2, members in groups.items():

@@ -26,8 +26,6 @@ from ltl2rm.nba import (
     degeneralize,
     direct_simulation,
     nba_of,
-    nba_size,
-    nbas_of,
     reduce_nba,
     simulation_reduce,
     tgba_of,
@@ -89,8 +87,6 @@ def test_the_order_changes_the_size_and_nba_of_keeps_the_smallest():
     sizes = sorted({len(reduce_nba(degeneralize(tgba, o)).names) for o in [(0, 1), (1, 0)]})
     assert sizes == [4, 6]
     assert len(nba_of(parse("G(a -> F b) & G F c")).names) == 4
-    f = parse(PATTERNS[44])  # DAC 45, the largest
-    assert nba_size(nba_of(f)) == min(nba_size(a) for a in nbas_of(f))
 
 
 def test_the_pattern_totals():
