@@ -8,7 +8,7 @@ The pipeline (issue 2):
    translation of Gastin & Oddoux, "Fast LTL to Buchi automata translation", CAV 2001, then
    degeneralisation by the counter construction, in every order of the marks (up to 4) with and
    without the level cache, each reduced by direct simulation (`ltl2rm.nba.nbas_of`); the
-   identity order's NBA and the smallest are both semi-determinised below.
+   smallest is semi-determinised below.
 3. Buchi -> LDBA by the breakpoint semi-determinisation of Courcoubetis & Yannakakis
    ("Verifying temporal properties of finite-state probabilistic programs", FOCS 1988; JACM
    1995), as used by Seminator (Blahoudek et al., CAV 2017/2020) and by Hahn et al. (TACAS 2015)
@@ -36,12 +36,20 @@ The pipeline (issue 2):
    deterministic inside that SCC, the jump goes to a plain copy of the state instead (named
    like the NBA state, accepting iff it is), since the SCC's only run needs no breakpoint.
 
+The initial component may also be the subset construction of the TGBA that the NBA
+degeneralises (`semi_determinize(nba, over=tgba)`): a set of TGBA states is the projection of
+the NBA's subset, without the level copies, and the jumps go to the accepting NBA states whose
+TGBA state (`NBA.origins`) is in the set; why that is sound and complete is in the function's
+docstring. It is never larger in the initial component but may jump to more states, so
+`to_ldba` builds both and keeps the smaller (on the DAC patterns: 401 -> 355 LDBA states in
+all, dac 45 97 -> 65).
+
 The same breakpoint idea also runs on the generalized automaton directly
 (`semi_determinize_tgba`, as Seminator does for transition-based generalized Buchi automata):
 accepting-component states (R, B, i) track the runs that took a transition with mark i since
 the last breakpoint, and the level i advances at each breakpoint; jumps go only to states of
-accepting SCCs (an accepting run ends in one). Neither construction always wins, so
-`to_ldba` builds both and keeps the smaller.
+accepting SCCs (an accepting run ends in one). `to_ldba` no longer builds it: on the DAC and
+BEEM patterns it never gave a smaller LDBA than the two above.
 
 Two shortcuts give smaller automata still, with every state in the accepting component and no
 epsilon-moves: an obligation formula gets its minimal weak deterministic automaton
@@ -105,12 +113,15 @@ def to_ldba(formula: Formula | str) -> LDBA:
     if deterministic:
         candidates.append(ldba_of_nba(min(deterministic, key=lambda a: len(a.names)), text))
     if not candidates:
-        # the identity mark order's NBA and the smallest one (the smaller NBA does not always
-        # give the smaller LDBA), and the generalised construction
+        # the smallest NBA, its initial component over the NBA's subsets and over the TGBA's
+        # (neither always gives the smaller LDBA). Measured on the DAC and BEEM patterns, the
+        # identity order's NBA and the generalised construction (`semi_determinize_tgba`)
+        # never gave a smaller one beside these two, so they are not built.
         smallest = min(nbas, key=nba_size)
-        tried = [nbas[0]] if smallest is nbas[0] else [nbas[0], smallest]
-        candidates = [semi_determinize(a, text) for a in tried]
-        candidates.append(semi_determinize_tgba(tgba_of(f), text))
+        candidates = [
+            semi_determinize(smallest, text),
+            semi_determinize(smallest, text, over=tgba_of(f)),
+        ]
     # the smallest; on ties the first (the DFA's residual names read best)
     return min(candidates, key=lambda a: len(a.states))
 
@@ -163,23 +174,46 @@ def ldba_of_nba(nba: NBA, text: str = "") -> LDBA:
     return semi_determinize(nba, text)
 
 
-def semi_determinize(nba: NBA, text: str = "") -> LDBA:
-    """Step 3 of the module docstring (Courcoubetis & Yannakakis breakpoint construction)."""
+def semi_determinize(nba: NBA, text: str = "", over: TGBA | None = None) -> LDBA:
+    """Step 3 of the module docstring (Courcoubetis & Yannakakis breakpoint construction).
+
+    With `over`, the TGBA that `nba` degeneralises (its `origins` name the TGBA state of each
+    NBA state), the initial component is the subset construction of the TGBA instead: a set T
+    of TGBA states, the projection of the NBA's subset (one state per TGBA state, not one per
+    level copy), so never more states. The jumps from T go to the accepting NBA states with an
+    origin in T. Sound: an NBA state has the language of each of its origins (the counter
+    construction only delays acceptance; the quotients merge states of equal language), and
+    the prefix read reaches that origin. Complete: every NBA state that a run reaches has an
+    origin in T (runs of the quotients are images of runs of the degeneralisation), so the
+    jumps along an accepting run are all there and the argument of the module docstring holds.
+    """
     alg = nba.alg
     parts = components(nba.graph())
     scc_of = parts.of
-    post_all: Posts = [[(1 << t, g) for t, g in row] for row in nba.succ]
     # the accepting component follows only runs that stay in the SCC of the jump (see module)
     post_in: Posts = [
         [(1 << t, g) for t, g in row if scc_of[t] == scc_of[q]] for q, row in enumerate(nba.succ)
     ]
     final = _mask(q for q in nba.accepting if parts.cyclic[scc_of[q]])
 
-    # initial component: subset construction
-    subsets, sub_rows = _subset_construction(1 << nba.initial, post_all, alg)
+    # initial component: subset construction, of the NBA or the TGBA; jump targets per state
+    if over is None:
+        post_all: Posts = [[(1 << t, g) for t, g in row] for row in nba.succ]
+        subsets, sub_rows = _subset_construction(1 << nba.initial, post_all, alg)
+        targets = [s & final for s in subsets]
+        names = nba.names
+    else:
+        if len(nba.origins) != len(nba.names):
+            raise ValueError("semi_determinize over a TGBA needs the NBA's origins")
+        post_tgba: Posts = [[(1 << t, g) for t, _, g in row] for row in over.succ]
+        subsets, sub_rows = _subset_construction(1 << over.initial, post_tgba, alg)
+        targets = [
+            _mask(q for q in bits(final) if nba.origins[q] & s) for s in subsets
+        ]
+        names = over.names
 
     # accepting component: breakpoints reached by the jumps
-    pairs, jumps, pair_rows = _breakpoints(subsets, post_in, final, parts, nba)
+    pairs, jumps, pair_rows = _breakpoints(targets, post_in, final, parts, nba)
     accepting = {
         j for j, (r, b) in enumerate(pairs.items) if (b == r and r) or (b == COPY and r & final)
     }
@@ -189,7 +223,7 @@ def semi_determinize(nba: NBA, text: str = "") -> LDBA:
 
     return _assemble(
         nba.atoms,
-        [_set_name(nba.names, s) for s in subsets],
+        [_set_name(names, s) for s in subsets],
         sub_rows,
         jumps,
         [pair_name(r, b) for r, b in pairs.items],
@@ -203,10 +237,11 @@ COPY = -1  # marks an accepting-component state that copies one NBA state (no br
 
 
 def _breakpoints(
-    subsets: list[int], post_in: Posts, final: int, parts: Components, nba: NBA
+    targets: list[int], post_in: Posts, final: int, parts: Components, nba: NBA
 ) -> tuple[Numbering[tuple[int, int]], list[list[int]], list[Moves]]:
-    """The breakpoint pairs (R, B) reached by the jumps, the jumps of each subset state, and
-    the pairs' moves. `post_in` keeps each NBA state's SCC only."""
+    """The breakpoint pairs (R, B) reached by the jumps, the jumps of each initial-component
+    state (to the NBA states in its bitmask of `targets`), and the pairs' moves. `post_in`
+    keeps each NBA state's SCC only."""
     alg, n = nba.alg, len(nba.names)
     # An SCC in which the NBA is already deterministic needs no breakpoint: the jump goes to a
     # copy of the state (pair (q, COPY)) that follows the SCC's only run (as Seminator does).
@@ -219,8 +254,7 @@ def _breakpoints(
             union = union | g
     pair: Numbering[tuple[int, int]] = Numbering()
     jumps = [
-        [pair((1 << q, COPY if det[parts.of[q]] else 0)) for q in bits(s & final)]
-        for s in subsets
+        [pair((1 << q, COPY if det[parts.of[q]] else 0)) for q in bits(s)] for s in targets
     ]
     pair_rows: list[Moves] = []
     low = (1 << n) - 1

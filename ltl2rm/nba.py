@@ -212,6 +212,11 @@ class NBA:
     succ: tuple[Moves, ...]
     accepting: frozenset[int]
     alg: Booleans
+    # per state, the TGBA states it was made from (bitmask; empty tuple: not known), each with
+    # the state's language: degeneralisation copies a TGBA state at several levels, and the
+    # quotients below merge only states of equal language (`ltl2rm.ldba.semi_determinize`
+    # jumps from subsets of TGBA states by them)
+    origins: tuple[int, ...] = ()
 
     @property
     def is_deterministic(self) -> bool:
@@ -404,7 +409,7 @@ def degeneralize(
         )
         acc = frozenset(range(len(succ)))
         nba = NBA(atoms=tgba.atoms, names=tgba.names, initial=0, succ=succ, accepting=acc,
-                  alg=alg)
+                  alg=alg, origins=tuple(1 << s for s in range(len(succ))))
         keep, trimmed = _trim(nba)
         return replace(trimmed, names=tuple(nba.names[s] for s in keep))
     pairs, rows = _levels(
@@ -412,7 +417,8 @@ def degeneralize(
     )
     acc = frozenset(i for i, (_, level) in enumerate(pairs) if level == k)
     keep, nba = _trim(
-        NBA(atoms=tgba.atoms, names=(), initial=0, succ=rows, accepting=acc, alg=alg)
+        NBA(atoms=tgba.atoms, names=(), initial=0, succ=rows, accepting=acc, alg=alg,
+            origins=tuple(1 << s for s, _ in pairs))
     )
     # the level is part of the name only where one TGBA state survives at several levels
     count: dict[int, int] = {}
@@ -482,6 +488,7 @@ def _trim(nba: NBA) -> tuple[list[int], NBA]:
         succ=succ,
         accepting=frozenset() if empty else frozenset(renum[s] for s in nba.accepting if live[s]),
         alg=nba.alg,
+        origins=tuple(nba.origins[s] for s in keep) if nba.origins else (),
     )
     return keep, trimmed
 
@@ -589,7 +596,18 @@ def reduce_nba(nba: NBA) -> NBA:
         succ=succ,
         accepting=frozenset(i for i, r in enumerate(reps) if r in nba.accepting),
         alg=alg,
+        origins=_merged_origins(nba, block, reps),
     )
+
+
+def _merged_origins(nba: NBA, block: list[int], reps: list[int]) -> tuple[int, ...]:
+    """The origins of each kept block: those of all its states (of equal language)."""
+    if not nba.origins:
+        return ()
+    union: dict[int, int] = {}
+    for q, b in enumerate(block):
+        union[b] = union.get(b, 0) | nba.origins[q]
+    return tuple(union[block[r]] for r in reps)
 
 
 def direct_simulation(nba: NBA) -> list[int]:
@@ -658,6 +676,7 @@ def simulation_reduce(nba: NBA) -> NBA:
         ),
         accepting=frozenset(i for i, r in enumerate(reps) if r in nba.accepting),
         alg=alg,
+        origins=_merged_origins(nba, block, reps),
     )
 
 

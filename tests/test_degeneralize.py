@@ -13,6 +13,7 @@ import itertools
 import random
 import zlib
 from pathlib import Path
+from dataclasses import replace
 from types import SimpleNamespace
 
 import pytest
@@ -90,11 +91,12 @@ def test_the_order_changes_the_size_and_nba_of_keeps_the_smallest():
 
 
 def test_the_pattern_totals():
-    """The LDBA totals bench/compile.py reports (445 and 98 with the identity order only)."""
+    """The LDBA totals bench/compile.py reports (445 and 98 with the identity order only, 401
+    and 79 with every order and simulation, before the initial component over the TGBA)."""
     dac = read_formulas(DATA / "dac_patterns.ltl")
     p = read_formulas(DATA / "p_patterns.ltl")
-    assert sum(len(to_ldba(t).states) for t in dac) == 401
-    assert sum(len(to_ldba(t).states) for t in p) == 79
+    assert sum(len(to_ldba(t).states) for t in dac) == 355
+    assert sum(len(to_ldba(t).states) for t in p) == 74
 
 
 def _hand_nba() -> NBA:
@@ -120,3 +122,53 @@ def test_the_move_to_the_little_brother_goes_and_its_state_with_it():
     assert out.names == ("q0", "q1")
     assert [[t for t, _ in row] for row in out.succ] == [[1], [1]]
     assert out.accepting == frozenset({1})
+
+
+def test_origins_follow_the_copies_and_the_quotients():
+    """Each NBA state names the TGBA states it was made from: the level copies of the counter
+    construction, and the union of the merged states after bisimulation and simulation."""
+    f = parse("G(p0 -> F(p1 & X F p2))")
+    tgba = tgba_of(f)
+    raw = degeneralize(tgba)
+    for q, name in enumerate(raw.names):
+        (origin,) = [s for s in range(len(tgba.names)) if raw.origins[q] >> s & 1]
+        assert name.split(" [")[0] == tgba.names[origin]
+    for a in (reduce_nba(raw), simulation_reduce(reduce_nba(raw))):
+        assert len(a.origins) == len(a.names)
+        assert all(0 < o < 1 << len(tgba.names) for o in a.origins)
+
+
+def test_initial_component_over_the_tgba_is_its_subset_construction():
+    """`semi_determinize(nba, over=tgba)`: the initial component's states are reachable sets
+    of TGBA states, found here letter by letter (the 2^3 letters one at a time); of the 6 such
+    sets, two are bisimilar in the LDBA and merged."""
+    from ltl2rm.boolean import admits
+    from ltl2rm.ldba import semi_determinize
+
+    f = parse("G(p0 -> F(p1 & X F p2))")
+    tgba = tgba_of(f)
+    seen, todo = {1 << tgba.initial}, [1 << tgba.initial]
+    while todo:
+        s = todo.pop()
+        for letter in range(8):
+            t = 0
+            for q in range(len(tgba.names)):
+                if s >> q & 1:
+                    for target, _, g in tgba.succ[q]:
+                        if admits(g, letter):
+                            t |= 1 << target
+            if t and t not in seen:
+                seen.add(t)
+                todo.append(t)
+    ldba = semi_determinize(nba_of(f), over=tgba)
+    initial = [q for q in range(len(ldba.states)) if q not in ldba.accepting_component]
+    sets = {
+        "{" + ", ".join(tgba.names[q] for q in range(len(tgba.names)) if s >> q & 1) + "}"
+        for s in seen
+    }
+    assert {ldba.states[q] for q in initial} < sets
+    assert (len(initial), len(seen)) == (5, 6)
+    assert len(ldba.states) == 16  # 18 with the NBA's own subsets (5 + 11 against 7 + 11)
+    assert len(semi_determinize(nba_of(f)).states) == 18
+    with pytest.raises(ValueError, match="origins"):
+        semi_determinize(replace(nba_of(f), origins=()), over=tgba)

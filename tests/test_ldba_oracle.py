@@ -3,7 +3,9 @@
 Every formula of tests/data/dac_patterns.ltl (Dwyer et al.'s specification patterns, as in
 Spot's `genltl --dac-patterns`) and tests/data/p_patterns.ltl is checked on hundreds of
 seeded random lassos, for the automaton `to_ldba` returns and for the breakpoint
-constructions forced on its NBA (`semi_determinize`) and on its TGBA (`semi_determinize_tgba`).
+constructions forced on its NBA (`semi_determinize`), on every NBA `nbas_of` gives with the
+initial component over the TGBA (`semi_determinize(nba, over=tgba)`), and on its TGBA
+(`semi_determinize_tgba`).
 """
 
 from __future__ import annotations
@@ -16,7 +18,7 @@ import pytest
 from oracle import ldba_accepts, random_formula, random_lasso, read_formulas, satisfies
 
 from ltl2rm import parse, to_ldba
-from ltl2rm.nba import nba_of, tgba_of
+from ltl2rm.nba import nba_of, nbas_of, tgba_of
 from ltl2rm.ldba import semi_determinize, semi_determinize_tgba
 
 DATA = Path(__file__).parent / "data"
@@ -35,12 +37,15 @@ def _agree(text: str, lassos: int, seed: int) -> None:
     auto = to_ldba(f)
     semi = semi_determinize(nba_of(f))
     gen = semi_determinize_tgba(tgba_of(f))
+    over = [semi_determinize(a, over=tgba_of(f)) for a in nbas_of(f)]
     for _ in range(lassos):
         prefix, loop = random_lasso(rng, atoms)
         expected = satisfies(f, prefix, loop)
         assert ldba_accepts(auto, prefix, loop) is expected, (text, prefix, loop)
         assert ldba_accepts(semi, prefix, loop) is expected, (text, prefix, loop, "breakpoint")
         assert ldba_accepts(gen, prefix, loop) is expected, (text, prefix, loop, "generalized")
+        for i, a in enumerate(over):
+            assert ldba_accepts(a, prefix, loop) is expected, (text, prefix, loop, "over", i)
 
 
 @pytest.mark.parametrize("text", PATTERNS[::5])
@@ -64,6 +69,10 @@ def test_random_formulas_thousands_of_words():
     for _ in range(200):
         f = gen(4)
         ldba = to_ldba(f)
+        # the initial component over the TGBA, forced (to_ldba keeps it only where smaller)
+        over = semi_determinize(nba_of(f), over=tgba_of(f))
         for _ in range(20):
             prefix, loop = random_lasso(rng, ["a", "b", "c"])
-            assert ldba_accepts(ldba, prefix, loop) is satisfies(f, prefix, loop), (f, prefix, loop)
+            expected = satisfies(f, prefix, loop)
+            assert ldba_accepts(ldba, prefix, loop) is expected, (f, prefix, loop)
+            assert ldba_accepts(over, prefix, loop) is expected, (f, prefix, loop, "over")
