@@ -124,6 +124,12 @@ class Closure:
             got = self._finally(b)
             if got is not None:
                 return got
+        if self.suspension and a != ID_TRUE and self.kind[b] == K_OR:
+            # a U (c | G a) = a W c = c R (a | c)
+            ga = self.release(ID_FALSE, a)
+            if ga in self.args[b]:
+                c = self.disj([d for d in self.args[b] if d != ga])
+                return self.release(c, self.disj([a, c]))
         return self._intern(K_U, (a, b))
 
     def release(self, a: int, b: int) -> int:
@@ -135,6 +141,12 @@ class Closure:
             got = self._globally(b)
             if got is not None:
                 return got
+        if self.suspension and a != ID_FALSE and self.kind[b] == K_AND:
+            # a R (c & F a) = a M c = c U (a & c), the dual
+            fa = self.until(ID_TRUE, a)
+            if fa in self.args[b]:
+                c = self.conj([d for d in self.args[b] if d != fa])
+                return self.until(c, self.conj([a, c]))
         return self._intern(K_R, (a, b))
 
     # ---- suspension (issue 13): Babiak, Badie, Duret-Lutz, Kretinsky & Strejcek,
@@ -147,6 +159,10 @@ class Closure:
     # F G(a | u) = F G a | F G u; G distributes over &, F over |, and F X a = X F a,
     # G X a = X G a bring X out where it meets a suspendable formula.
     # `G(p0 & X F(p1 & X F(p2 & X F p3)))` becomes `G p0 & G F p1 & G F p2 & G F p3`.
+    # Two rules of Spot's simplifier ride along (also Buchi constructions only, so that the
+    # DFA's residual names stay the formula's own): a U (c | G a) = a W c and its dual
+    # a R (c & F a) = a M c, in the core form c R (a | c) and c U (a & c); in the Dwyer
+    # patterns the first turns "a holds until c, or for ever" back into the W it was.
     def eventual(self, n: int) -> bool:
         got = self._eventual.get(n)
         if got is None:

@@ -92,10 +92,11 @@ def test_the_order_changes_the_size_and_nba_of_keeps_the_smallest():
 
 def test_the_pattern_totals():
     """The LDBA totals bench/compile.py reports (445 and 98 with the identity order only, 401
-    and 79 with every order and simulation, before the initial component over the TGBA)."""
+    and 79 with every order and simulation, 355 and 74 with the initial component over the
+    TGBA, before the W and M rewrites of the suspension closure)."""
     dac = read_formulas(DATA / "dac_patterns.ltl")
     p = read_formulas(DATA / "p_patterns.ltl")
-    assert sum(len(to_ldba(t).states) for t in dac) == 355
+    assert sum(len(to_ldba(t).states) for t in dac) == 322
     assert sum(len(to_ldba(t).states) for t in p) == 74
 
 

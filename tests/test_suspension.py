@@ -34,6 +34,11 @@ RULES = [
     # F e = e, G u = u
     ("F G F a", "G F a"),
     ("G F G a", "F G a"),
+    # a U (b | G a) = a W b = b R (a | b), and its dual a R (b & F a) = a M b = b U (a & b)
+    # (Spot's simplifier has both; they halve DAC pattern 45's LDBA)
+    ("a U (b | G a)", "b R (a | b)"),
+    ("a R (b & F a)", "b U (a & b)"),
+    ("(a & X c) U (b | G(a & X c))", "b R ((a & X c) | b)"),
 ]
 
 
