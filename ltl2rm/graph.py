@@ -17,7 +17,7 @@ components, and their sinks-first order, against networkx.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Collection, Hashable, Iterable
+from collections.abc import Callable, Collection, Hashable, Iterable, Sequence
 from dataclasses import dataclass
 from typing import Generic, TypeVar
 
@@ -147,6 +147,44 @@ def bisimulation(
         if len(ids) == count:
             return new
         block, count = new, len(ids)
+
+
+def bisimulation_up_to_transients(
+    n: int,
+    initial_block: list[int],
+    partner: Callable[[int], int],
+    succ: Sequence[Iterable[int]],
+    signature: Callable[[int, list[int]], Hashable],
+) -> tuple[list[int], list[int]]:
+    """`bisimulation`, where a state on no cycle (a transient one) may change its initial
+    block to `partner(its block)`, the same but for acceptance: a Buchi run visits it at most
+    once, so its acceptance is irrelevant. A transient state takes its partner block where a
+    state of that block has its signature, which lets the two merge; repeated until stable.
+    (The initial state of a degeneralised G(a -> F b) is the level-0 copy of an accepting
+    state with the same moves: this makes the two one state.) Returns the blocks and the
+    initial blocks as changed (the block of a merged state is its partner's)."""
+    graph = [list(row) for row in succ]
+    parts = components(graph)
+    transient = [not parts.cyclic[parts.of[q]] for q in range(n)]
+    start = list(initial_block)
+    while True:
+        block = bisimulation(n, start, signature)
+        if not any(transient):
+            return block, start
+        sigs = [signature(q, block) for q in range(n)]
+        # partners: the cyclic states, and the transient ones met before (as they now are)
+        where = {(start[q], sigs[q]) for q in range(n) if not transient[q]}
+        changed = False
+        for q in range(n):
+            key = (start[q], sigs[q])
+            if transient[q] and key not in where and (partner(start[q]), sigs[q]) in where:
+                start[q] = partner(start[q])
+                transient[q] = False  # moved once: no flipping back
+                changed = True
+                key = (start[q], sigs[q])
+            where.add(key)
+        if not changed:
+            return block, start
 
 
 def quotient_order(

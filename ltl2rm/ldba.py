@@ -75,7 +75,7 @@ from ltl2rm.dfa import to_dfa
 from ltl2rm.graph import (
     Components,
     Numbering,
-    bisimulation,
+    bisimulation_up_to_transients,
     buchi_accepting,
     components,
     live_states,
@@ -315,7 +315,7 @@ def _assemble(
     keep = [s for s in range(total) if live[s]]
     start = [int(s in accepting) + 2 * (s >= m) for s in keep]
     alg = _alg_of(rows, atoms)
-    reps, target = _merge_bisimilar(keep, rows, eps, start, alg)
+    reps, target, accepts = _merge_bisimilar(keep, rows, eps, start, alg)
     edges = [
         [(target(t), g) for t, g in rows[s] if target(t) >= 0] for s in reps
     ]
@@ -327,7 +327,7 @@ def _assemble(
         initial=0,
         edges=_edges(edges, alg),
         epsilon=tuple(epsilon),
-        accepting=frozenset(i for i, s in enumerate(reps) if s in accepting),
+        accepting=frozenset(i for i, s in enumerate(reps) if accepts[i]),
         accepting_component=frozenset(i for i, s in enumerate(reps) if s >= m),
         formula=text,
     )
@@ -341,11 +341,13 @@ def _alg_of(rows: Sequence[Moves], atoms: tuple[str, ...]) -> Booleans:
 
 def _merge_bisimilar(
     keep: list[int], rows: list[Moves], eps: list[list[int]], start: list[int], alg: Booleans
-) -> tuple[list[int], Callable[[int], int]]:
-    """Merge bisimilar states among `keep` (same `start` block: component and acceptance;
+) -> tuple[list[int], Callable[[int], int], list[bool]]:
+    """Merge bisimilar states among `keep` (same `start` block: component and acceptance, the
+    acceptance of a state on no cycle being free (`bisimulation_up_to_transients`);
     equivalent successors on every letter and epsilon): the language stays, and both
     components stay deterministic. Returns one representative per block (the first, so the
-    initial state stays first) and the new number of each old state (-1: none, or dropped)."""
+    initial state stays first), the new number of each old state (-1: none, or dropped) and
+    whether each representative accepts."""
     pos = {s: q for q, s in enumerate(keep)}
 
     def sig(q: int, block: list[int]) -> tuple[object, ...]:
@@ -353,7 +355,11 @@ def _merge_bisimilar(
         moves = merge([(block[pos[t]], g) for t, g in rows[s] if t in pos], alg)
         return frozenset(moves.items()), frozenset(block[pos[p]] for p in eps[s] if p in pos)
 
-    block = bisimulation(len(keep), start, sig)
+    succ = [
+        [pos[t] for t, _ in rows[s] if t in pos] + [pos[p] for p in eps[s] if p in pos]
+        for s in keep
+    ]
+    block, start = bisimulation_up_to_transients(len(keep), start, lambda b: b ^ 1, succ, sig)
     first: dict[int, int] = {}
     for q, b in enumerate(block):
         first.setdefault(b, q)
@@ -363,7 +369,7 @@ def _merge_bisimilar(
     def target(t: int) -> int:
         return new_of[block[pos[t]]] if t in pos else -1
 
-    return [keep[q] for q in reps], target
+    return [keep[q] for q in reps], target, [bool(start[q] & 1) for q in reps]
 
 
 def _subset_construction(start: int, posts: Posts, alg: Booleans) -> tuple[list[int], list[Moves]]:

@@ -65,6 +65,7 @@ from ltl2rm.closure import (
 from ltl2rm.graph import (
     Components,
     bisimulation,
+    bisimulation_up_to_transients,
     buchi_accepting,
     components,
     generalized_accepting,
@@ -580,7 +581,9 @@ def reduce_nba(nba: NBA) -> NBA:
     def sig(q: int, block: list[int]) -> frozenset[tuple[int, Guard]]:
         return frozenset(merge([(block[t], g) for t, g in nba.succ[q]], alg).items())
 
-    block = bisimulation(n, [int(q in nba.accepting) for q in range(n)], sig)
+    block, accepts = bisimulation_up_to_transients(
+        n, [int(q in nba.accepting) for q in range(n)], lambda b: 1 - b, nba.graph(), sig
+    )
     if len(set(block)) == n:
         return nba
     reps = quotient_order(block, nba.initial, lambda q: [t for t, _ in nba.succ[q]])
@@ -589,12 +592,19 @@ def reduce_nba(nba: NBA) -> NBA:
         tuple(merge([(new_of[block[t]], g) for t, g in nba.succ[r]], alg).items())
         for r in reps
     )
+    # each block is named after a member that kept its acceptance (not a transient copy that
+    # took its partner's)
+    named: dict[int, str] = {}
+    for q in range(n):
+        if (q in nba.accepting) == bool(accepts[q]):
+            named.setdefault(block[q], nba.names[q])
     return NBA(
         atoms=nba.atoms,
-        names=tuple(nba.names[r] for r in reps),
+        names=tuple(named.get(block[r], nba.names[r]) for r in reps),
         initial=0,
         succ=succ,
-        accepting=frozenset(i for i, r in enumerate(reps) if r in nba.accepting),
+        # a transient state merged into its partner takes the partner's acceptance
+        accepting=frozenset(i for i, r in enumerate(reps) if accepts[r]),
         alg=alg,
         origins=_merged_origins(nba, block, reps),
     )

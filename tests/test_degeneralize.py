@@ -83,21 +83,23 @@ def test_random_formulas_every_order():
 
 
 def test_the_order_changes_the_size_and_nba_of_keeps_the_smallest():
-    # G(a -> F b) & G F c: counting F c's mark first gives 4 states, F b's first 6
+    # G(a -> F b) & G F c: counting F c's mark first gives 4 states, F b's first 5 (6 before
+    # the transient initial copy could merge with its accepting partner)
     tgba = tgba_of(parse("G(a -> F b) & G F c"))
     sizes = sorted({len(reduce_nba(degeneralize(tgba, o)).names) for o in [(0, 1), (1, 0)]})
-    assert sizes == [4, 6]
+    assert sizes == [4, 5]
     assert len(nba_of(parse("G(a -> F b) & G F c")).names) == 4
 
 
 def test_the_pattern_totals():
     """The LDBA totals bench/compile.py reports (445 and 98 with the identity order only, 401
     and 79 with every order and simulation, 355 and 74 with the initial component over the
-    TGBA, before the W and M rewrites of the suspension closure)."""
+    TGBA, 322 and 74 with the W and M rewrites of the suspension closure, before transient
+    states could take their partner's acceptance)."""
     dac = read_formulas(DATA / "dac_patterns.ltl")
     p = read_formulas(DATA / "p_patterns.ltl")
-    assert sum(len(to_ldba(t).states) for t in dac) == 322
-    assert sum(len(to_ldba(t).states) for t in p) == 74
+    assert sum(len(to_ldba(t).states) for t in dac) == 307
+    assert sum(len(to_ldba(t).states) for t in p) == 66
 
 
 def _hand_nba() -> NBA:
@@ -169,7 +171,7 @@ def test_initial_component_over_the_tgba_is_its_subset_construction():
     }
     assert {ldba.states[q] for q in initial} < sets
     assert (len(initial), len(seen)) == (5, 6)
-    assert len(ldba.states) == 16  # 18 with the NBA's own subsets (5 + 11 against 7 + 11)
-    assert len(semi_determinize(nba_of(f)).states) == 18
+    assert len(ldba.states) == 15  # 16 with the NBA's own subsets (5 + 10 against 6 + 10)
+    assert len(semi_determinize(nba_of(f)).states) == 16
     with pytest.raises(ValueError, match="origins"):
         semi_determinize(replace(nba_of(f), origins=()), over=tgba)

@@ -9,6 +9,7 @@ from hypothesis import strategies as st
 from ltl2rm.graph import (
     Numbering,
     bisimulation,
+    bisimulation_up_to_transients,
     buchi_accepting,
     components,
     generalized_accepting,
@@ -89,6 +90,24 @@ def test_bisimulation_splits_by_successors_and_numbers_blocks_in_order():
     block = bisimulation(5, [0, 0, 0, 1, 0], lambda q, b: b[succ[q]])
     assert block == [0, 1, 2, 3, 2]
     assert quotient_order(block, 0, lambda q: [succ[q]]) == [0, 1, 2, 3]
+
+
+def test_a_transient_state_takes_its_partners_acceptance_to_merge():
+    # 0 (rejecting, on no cycle) moves like 1 (accepting, a self-loop) and merges with it;
+    # 2 (rejecting, transient) moves to 0 and 3, unlike anyone: it keeps its block; 3 and 4 are
+    # rejecting and accepting on a shared cycle (as G F a's two levels): cyclic, so both stay;
+    # 5 (transient) moves like 4 and takes its acceptance.
+    succ = [[1], [1], [0, 3], [4], [3], [3]]
+    accepting = [0, 1, 0, 0, 1, 0]
+
+    def sig(q, b):
+        return tuple(b[t] for t in succ[q])
+
+    assert len(set(bisimulation(6, accepting, sig))) == 6
+    block, start = bisimulation_up_to_transients(6, accepting, lambda x: 1 - x, succ, sig)
+    assert block[0] == block[1] and block[5] == block[4]
+    assert len(set(block)) == 4
+    assert start == [1, 1, 0, 0, 1, 1]
 
 
 def test_numbering_and_unique_names():

@@ -55,8 +55,9 @@ def test_g_f_a_is_deterministic_and_accepts_exactly_infinitely_many_a():
         ("G F a", 2),
         # one TGBA state with two marks: levels 0, 1, 2
         ("G F a & G F b", 3),
-        # waiting for b after an a, or not: at most one more state than Spot's two
-        ("G(a -> F b)", 3),
+        # waiting for b after an a, or not: Spot's two (the initial level-0 copy of the
+        # accepting state is transient, so its acceptance is free and the two merge)
+        ("G(a -> F b)", 2),
     ],
 )
 def test_recurrence_formulas_are_small_deterministic_automata(text, states):
