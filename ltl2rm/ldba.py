@@ -41,8 +41,14 @@ degeneralises (`semi_determinize(nba, over=tgba)`): a set of TGBA states is the 
 the NBA's subset, without the level copies, and the jumps go to the accepting NBA states whose
 TGBA state (`NBA.origins`) is in the set; why that is sound and complete is in the function's
 docstring. It is never larger in the initial component but may jump to more states, so
-`to_ldba` builds both and keeps the smaller (on the DAC patterns: 401 -> 355 LDBA states in
-all, dac 45 97 -> 65).
+`to_ldba` builds both and keeps the smaller (on the DAC patterns, with the rest as it was
+then: 401 -> 355 LDBA states in all, dac 45 97 -> 65).
+
+A state of a bottom SCC in which the NBA is deterministic (no move leaves it, one path per
+word inside) can be *settled* (`settle=True`): the initial component offers the jump to a copy
+of it wherever it appears, accepting or not, and tracks it no further, since the copy follows
+the one run from there. Fewer and smaller subsets, but more jumps: kept where smaller (DAC 50
+and 55: 18 -> 12 states).
 
 The same breakpoint idea also runs on the generalized automaton directly
 (`semi_determinize_tgba`, as Seminator does for transition-based generalized Buchi automata):
@@ -113,14 +119,16 @@ def to_ldba(formula: Formula | str) -> LDBA:
     if deterministic:
         candidates.append(ldba_of_nba(min(deterministic, key=lambda a: len(a.names)), text))
     if not candidates:
-        # the smallest NBA, its initial component over the NBA's subsets and over the TGBA's
-        # (neither always gives the smaller LDBA). Measured on the DAC and BEEM patterns, the
-        # identity order's NBA and the generalised construction (`semi_determinize_tgba`)
-        # never gave a smaller one beside these two, so they are not built.
+        # the smallest NBA, its initial component over the NBA's subsets and over the TGBA's,
+        # with and without settled states (no variant always gives the smaller LDBA).
+        # Measured on the DAC and BEEM patterns, the identity order's NBA and the generalised
+        # construction (`semi_determinize_tgba`) never gave a smaller one beside these, so
+        # they are not built.
         smallest = min(nbas, key=nba_size)
+        tgba = tgba_of(f)
         candidates = [
-            semi_determinize(smallest, text),
-            semi_determinize(smallest, text, over=tgba_of(f)),
+            semi_determinize(smallest, text, over, settle)
+            for over in (None, tgba) for settle in (False, True)
         ]
     # the smallest; on ties the first (the DFA's residual names read best)
     return min(candidates, key=lambda a: len(a.states))
@@ -174,7 +182,9 @@ def ldba_of_nba(nba: NBA, text: str = "") -> LDBA:
     return semi_determinize(nba, text)
 
 
-def semi_determinize(nba: NBA, text: str = "", over: TGBA | None = None) -> LDBA:
+def semi_determinize(
+    nba: NBA, text: str = "", over: TGBA | None = None, settle: bool = False
+) -> LDBA:
     """Step 3 of the module docstring (Courcoubetis & Yannakakis breakpoint construction).
 
     With `over`, the TGBA that `nba` degeneralises (its `origins` name the TGBA state of each
@@ -195,20 +205,30 @@ def semi_determinize(nba: NBA, text: str = "", over: TGBA | None = None) -> LDBA
         [(1 << t, g) for t, g in row if scc_of[t] == scc_of[q]] for q, row in enumerate(nba.succ)
     ]
     final = _mask(q for q in nba.accepting if parts.cyclic[scc_of[q]])
+    settled = _settled(nba, parts, post_in) if settle else 0
 
     # initial component: subset construction, of the NBA or the TGBA; jump targets per state
     if over is None:
         post_all: Posts = [[(1 << t, g) for t, g in row] for row in nba.succ]
-        subsets, sub_rows = _subset_construction(1 << nba.initial, post_all, alg)
-        targets = [s & final for s in subsets]
+        subsets, sub_rows = _subset_construction(1 << nba.initial, post_all, alg, settled)
+        targets = [s & (final | settled) for s in subsets]
         names = nba.names
     else:
         if len(nba.origins) != len(nba.names):
             raise ValueError("semi_determinize over a TGBA needs the NBA's origins")
+        # a TGBA state all of whose NBA copies are settled is settled
+        settled_t = _mask(
+            t for t in range(len(over.names))
+            if all(settled >> q & 1 for q in range(len(nba.names)) if nba.origins[q] >> t & 1)
+        )
         post_tgba: Posts = [[(1 << t, g) for t, _, g in row] for row in over.succ]
-        subsets, sub_rows = _subset_construction(1 << over.initial, post_tgba, alg)
+        subsets, sub_rows = _subset_construction(1 << over.initial, post_tgba, alg, settled_t)
         targets = [
-            _mask(q for q in bits(final) if nba.origins[q] & s) for s in subsets
+            _mask(
+                q for q in range(len(nba.names))
+                if nba.origins[q] & s and (final >> q & 1 or nba.origins[q] & s & settled_t)
+            )
+            for s in subsets
         ]
         names = over.names
 
@@ -230,6 +250,29 @@ def semi_determinize(nba: NBA, text: str = "", over: TGBA | None = None) -> LDBA
         pair_rows,
         accepting,
         text,
+    )
+
+
+def _settled(nba: NBA, parts: Components, post_in: Posts) -> int:
+    """The states of bottom SCCs (no move leaves them) in which the NBA is deterministic: a
+    run that enters one stays, on the one path the letters give, so a jump to a copy of the
+    state it entered follows it exactly, accepting or not yet. The initial component offers
+    that jump where the state appears and tracks it no further."""
+    det = [True] * len(parts.members)
+    bottom = [True] * len(parts.members)
+    for q, row in enumerate(nba.succ):
+        c = parts.of[q]
+        if any(parts.of[t] != c for t, _ in row):
+            bottom[c] = False
+    for q, row in enumerate(post_in):
+        union = nba.alg.false
+        for _, g in row:
+            if union & g != nba.alg.false:
+                det[parts.of[q]] = False
+            union = union | g
+    return _mask(
+        q for q in range(len(nba.names))
+        if det[parts.of[q]] and bottom[parts.of[q]] and parts.cyclic[parts.of[q]]
     )
 
 
@@ -372,15 +415,19 @@ def _merge_bisimilar(
     return [keep[q] for q in reps], target, [bool(start[q] & 1) for q in reps]
 
 
-def _subset_construction(start: int, posts: Posts, alg: Booleans) -> tuple[list[int], list[Moves]]:
-    """Reachable subsets from `start` and their moves (index of the successor subset)."""
+def _subset_construction(
+    start: int, posts: Posts, alg: Booleans, settled: int = 0
+) -> tuple[list[int], list[Moves]]:
+    """Reachable subsets from `start` and their moves (index of the successor subset); the
+    states in `settled` have no moves here (their jumps follow them)."""
     subsets = [start]
     index = {start: 0}
     rows: list[Moves] = []
     i = 0
     while i < len(subsets):
         row: Moves = []
-        for t, g in _by_first_letter(partition(_post_items(subsets[i], posts), alg), alg):
+        moving = subsets[i] & ~settled
+        for t, g in _by_first_letter(partition(_post_items(moving, posts), alg), alg):
             if not t:
                 continue
             if t not in index:

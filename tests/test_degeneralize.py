@@ -94,11 +94,11 @@ def test_the_order_changes_the_size_and_nba_of_keeps_the_smallest():
 def test_the_pattern_totals():
     """The LDBA totals bench/compile.py reports (445 and 98 with the identity order only, 401
     and 79 with every order and simulation, 355 and 74 with the initial component over the
-    TGBA, 322 and 74 with the W and M rewrites of the suspension closure, before transient
-    states could take their partner's acceptance)."""
+    TGBA, 322 and 74 with the W and M rewrites of the suspension closure, 307 and 66 once
+    transient states could take their partner's acceptance, before settled states)."""
     dac = read_formulas(DATA / "dac_patterns.ltl")
     p = read_formulas(DATA / "p_patterns.ltl")
-    assert sum(len(to_ldba(t).states) for t in dac) == 307
+    assert sum(len(to_ldba(t).states) for t in dac) == 294
     assert sum(len(to_ldba(t).states) for t in p) == 66
 
 
@@ -175,3 +175,17 @@ def test_initial_component_over_the_tgba_is_its_subset_construction():
     assert len(semi_determinize(nba_of(f)).states) == 16
     with pytest.raises(ValueError, match="origins"):
         semi_determinize(replace(nba_of(f), origins=()), over=tgba)
+
+
+def test_settled_states_leave_the_initial_component():
+    """`settle=True`: a state of a bottom SCC where the NBA is deterministic (here G !p0's)
+    gets a jump where it appears and is tracked no further in the initial component."""
+    from ltl2rm.ldba import semi_determinize
+
+    f = parse("G !p0 | F(p0 & (!p1 W p2))")
+    for over in (None, tgba_of(f)):
+        plain = semi_determinize(nba_of(f), over=over)
+        settled = semi_determinize(nba_of(f), over=over, settle=True)
+        initial = [len(a.states) - len(a.accepting_component) for a in (plain, settled)]
+        assert initial[1] < initial[0]
+        assert any("G !p0" in n for n in settled.states)

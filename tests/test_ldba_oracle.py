@@ -4,8 +4,8 @@ Every formula of tests/data/dac_patterns.ltl (Dwyer et al.'s specification patte
 Spot's `genltl --dac-patterns`) and tests/data/p_patterns.ltl is checked on hundreds of
 seeded random lassos, for the automaton `to_ldba` returns and for the breakpoint
 constructions forced on its NBA (`semi_determinize`), on every NBA `nbas_of` gives with the
-initial component over the TGBA (`semi_determinize(nba, over=tgba)`), and on its TGBA
-(`semi_determinize_tgba`).
+initial component over the TGBA (`semi_determinize(nba, over=tgba)`), with and without
+settled states (`settle=True`), and on its TGBA (`semi_determinize_tgba`).
 """
 
 from __future__ import annotations
@@ -38,6 +38,8 @@ def _agree(text: str, lassos: int, seed: int) -> None:
     semi = semi_determinize(nba_of(f))
     gen = semi_determinize_tgba(tgba_of(f))
     over = [semi_determinize(a, over=tgba_of(f)) for a in nbas_of(f)]
+    over += [semi_determinize(a, over=o, settle=True) for a in nbas_of(f)[:2]
+             for o in (None, tgba_of(f))]
     for _ in range(lassos):
         prefix, loop = random_lasso(rng, atoms)
         expected = satisfies(f, prefix, loop)
@@ -70,9 +72,13 @@ def test_random_formulas_thousands_of_words():
         f = gen(4)
         ldba = to_ldba(f)
         # the initial component over the TGBA, forced (to_ldba keeps it only where smaller)
-        over = semi_determinize(nba_of(f), over=tgba_of(f))
+        forced = [
+            semi_determinize(nba_of(f), over=over, settle=settle)
+            for over in (None, tgba_of(f)) for settle in (False, True)
+        ]
         for _ in range(20):
             prefix, loop = random_lasso(rng, ["a", "b", "c"])
             expected = satisfies(f, prefix, loop)
             assert ldba_accepts(ldba, prefix, loop) is expected, (f, prefix, loop)
-            assert ldba_accepts(over, prefix, loop) is expected, (f, prefix, loop, "over")
+            for i, a in enumerate(forced):
+                assert ldba_accepts(a, prefix, loop) is expected, (f, prefix, loop, i)
