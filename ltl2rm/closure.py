@@ -350,6 +350,16 @@ class Closure:
             return True  # x & y at 0 releases y at once
         if ka == K_X and kb == K_X:
             return self.implies(aa[0], ab[0])
+        if kb == K_U and ab[0] == ID_TRUE:  # b = F y holds now once it holds later
+            if ka == K_X and self.implies(aa[0], b):
+                return True  # x -> F y gives X x -> F y
+            if ka == K_U and self.implies(aa[1], b):
+                return True  # y' -> F y gives x' U y' -> F y' -> F y
+        if ka == K_R and aa[0] == ID_FALSE:  # a = G x holds later once it holds now
+            if kb == K_X and self.implies(a, ab[0]):
+                return True  # G x -> y gives G x -> X y
+            if kb == K_R and self.implies(a, ab[1]):
+                return True  # G x -> y gives G x -> G y -> x R y
         return False
 
     def reduce_clause(self, mask: int) -> int:

@@ -57,6 +57,11 @@ the last breakpoint, and the level i advances at each breakpoint; jumps go only 
 accepting SCCs (an accepting run ends in one). `to_ldba` no longer builds it: on the DAC and
 BEEM patterns it never gave a smaller LDBA than the two above.
 
+One more candidate has every state in the accepting component: the breakpoint construction
+started at the initial state over every run, with runs inside a bigger state's language not
+followed (`breakpoint_dba`); it is kept only where a product check proves it complete
+(G(p0 -> F(p1 & X F p2)): 15 -> 5 states).
+
 Two shortcuts give smaller automata still, with every state in the accepting component and no
 epsilon-moves: an obligation formula gets its minimal weak deterministic automaton
 (`ltl2rm.dfa`; the Buchi states are those of its accepting SCCs), and a deterministic NBA is
@@ -130,6 +135,12 @@ def to_ldba(formula: Formula | str) -> LDBA:
             semi_determinize(smallest, text, over, settle)
             for over in (None, tgba) for settle in (False, True)
         ]
+        # a deterministic Buchi automaton where the breakpoint construction on every run
+        # gives one the product check proves complete (`breakpoint_dba`), if smaller
+        limit = min(len(a.states) for a in candidates) - 1
+        dba = breakpoint_dba(smallest, tgba, text, limit)
+        if dba is not None:
+            candidates.append(dba)
     # the smallest; on ties the first (the DFA's residual names read best)
     return min(candidates, key=lambda a: len(a.states))
 
@@ -521,3 +532,98 @@ def _marked_posts(tgba: TGBA, parts: Components, k: int) -> tuple[Posts, Posts, 
                 if tgba.num_marks == 0 or m >> i & 1:
                     post_mark[i][s].append((1 << t, g))
     return post_all, post_in, post_mark
+
+
+def breakpoint_dba(nba: NBA, tgba: TGBA, text: str = "", limit: int = 64) -> LDBA | None:
+    """A deterministic Buchi automaton of the NBA's language with at most `limit` states, or
+    None where this does not find one: the breakpoint construction of the module docstring
+    started at the initial state and following every run (no jump, no SCC restriction), all
+    of it accepting component.
+
+    Runs whose state's language lies inside that of another state of the same set are not
+    followed (the TGBA's syntactic implications between the NBA states' origins, `TGBA.implied`):
+    in G(a -> F(b & X F c)), a run that keeps putting off b beside one that took b and waits
+    for c would keep the sets from ever being breakpoints. Sound whatever is pruned (B == R
+    infinitely often gives, by Konig's lemma, a run through F infinitely often among the runs
+    followed), but complete only for some NBAs (and only DBA-recognisable languages): so
+    completeness is checked, not assumed (`_nba_included`), and the candidate kept only then.
+    """
+    alg, n = nba.alg, len(nba.names)
+    bigger = _bigger(nba, tgba)
+
+    def kept(states: int) -> int:
+        return _mask(q for q in bits(states) if not bigger[q] & states)
+
+    post: Posts = [[(1 << t, g) for t, g in row] for row in nba.succ]
+    final = _mask(nba.accepting)
+    pair: Numbering[tuple[int, int]] = Numbering()
+    pair((1 << nba.initial, 0))
+    rows: list[Moves] = []
+    low = (1 << n) - 1
+    while len(rows) < len(pair.items):
+        if len(pair.items) > limit:
+            return None
+        r, b = pair.items[len(rows)]
+        base = 0 if b == r else b
+        items = _post_items(r, post) + _post_items(base, post, shift=n)
+        moves = []
+        for both, g in partition(items, alg):
+            r2 = kept(both & low)
+            if r2:
+                moves.append(((r2, ((both >> n) | (r2 & final)) & r2), g))
+        merged = merge(moves, alg)
+        rows.append([(pair(p), g) for p, g in _by_first_letter(list(merged.items()), alg)])
+    accepting = {j for j, (r, b) in enumerate(pair.items) if b == r and r}
+    if not _nba_included(nba, rows, accepting):
+        return None
+    names = [_breakpoint_name(nba.names, r, b) for r, b in pair.items]
+    ldba = _assemble(nba.atoms, [], [], [], names, rows, accepting, text)
+    return ldba if len(ldba.states) <= limit else None
+
+
+def _bigger(nba: NBA, tgba: TGBA) -> list[int]:
+    """Per NBA state q, the states s whose languages hold q's by the TGBA's syntactic
+    implications between their origins (`TGBA.implied`); of two equal ones, the first is the
+    bigger. All zero where the NBA has no origins."""
+    n = len(nba.names)
+    if len(nba.origins) != n:
+        return [0] * n
+    implied = tgba.implied()
+    origin_implied = [0] * n
+    for q in range(n):
+        for x in bits(nba.origins[q]):
+            origin_implied[q] |= implied[x]
+    bigger = [0] * n
+    for q in range(n):
+        for s in range(n):
+            if s != q and nba.origins[s] & origin_implied[q]:
+                if not nba.origins[q] & origin_implied[s] or s < q:
+                    bigger[q] |= 1 << s
+    return bigger
+
+
+def _nba_included(nba: NBA, rows: Sequence[Moves], accepting: set[int]) -> bool:
+    """Whether every word the NBA accepts is accepted by the deterministic Buchi automaton
+    `rows` (initial state 0; a move on every letter on which some run of the NBA it follows
+    goes on, as the breakpoint construction gives). A counterexample is an accepting cycle of
+    the NBA along which the deterministic run avoids its accepting states: a cycle through an
+    NBA-accepting state in the reachable product, restricted to the DBA's rejecting states."""
+    alg = nba.alg
+    pairs: Numbering[tuple[int, int]] = Numbering()
+    pairs((nba.initial, 0))
+    succ: list[list[int]] = []
+    while len(succ) < len(pairs.items):
+        q, d = pairs.items[len(succ)]
+        succ.append([
+            pairs((t, d2)) for t, g in nba.succ[q] for d2, h in rows[d] if g & h != alg.false
+        ])
+    rejecting = [d not in accepting for _, d in pairs.items]
+    graph = [
+        [t for t in row if rejecting[t]] if rejecting[v] else [] for v, row in enumerate(succ)
+    ]
+    parts = components(graph)
+    return not any(
+        parts.cyclic[c] and rejecting[comp[0]]
+        and any(pairs.items[v][0] in nba.accepting for v in comp)
+        for c, comp in enumerate(parts.members)
+    )

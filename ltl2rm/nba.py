@@ -42,8 +42,8 @@ from __future__ import annotations
 
 import functools
 import itertools
-from collections.abc import Sequence
-from dataclasses import dataclass, replace
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, field, replace
 
 from ltl2rm.ast import Formula, to_spot
 from ltl2rm.boolean import Booleans, Guard, alphabet, merge, pairwise_disjoint, register_memo
@@ -197,6 +197,23 @@ class TGBA:
     succ: tuple[tuple[MarkedMove, ...], ...]
     num_marks: int
     alg: Booleans
+    # the table `masks` index (for `implied`); not part of the automaton's identity
+    closure: Closure | None = field(default=None, compare=False, repr=False)
+
+    def implied(self) -> list[int]:
+        """Per state q, the states s != q whose formula q's implies, as a bitmask (a sound,
+        incomplete syntactic test, `Closure.clause_implies`): L(q) is inside L(s) there."""
+        n, c = len(self.names), self.closure
+        if c is None:
+            return [0] * n
+        return [
+            _mask_of(
+                s for s in range(n)
+                if s != q and self.masks[q] != -1 and self.masks[s] != -1
+                and c.clause_implies(self.masks[q], self.masks[s])
+            )
+            for q in range(n)
+        ]
 
     def accepting_components(self) -> tuple[list[list[int]], Components, list[bool]]:
         """Successor lists, SCCs, and per SCC whether an accepting run can stay in it."""
@@ -233,6 +250,13 @@ class NBA:
     def graph(self) -> list[list[int]]:
         """Successor lists, letters forgotten."""
         return [sorted({t for t, _ in row}) for row in self.succ]
+
+
+def _mask_of(states: Iterable[int]) -> int:
+    out = 0
+    for q in states:
+        out |= 1 << q
+    return out
 
 
 def _accepting_components(
@@ -295,6 +319,7 @@ def build_tgba(closure: Closure, root: int, alg: Booleans | None = None) -> TGBA
         succ=succ,
         num_marks=len(u_nodes),
         alg=alg,
+        closure=closure,
     )
 
 
@@ -570,6 +595,7 @@ def reduce_tgba(tgba: TGBA) -> TGBA:
         succ=succ,
         num_marks=tgba.num_marks,
         alg=alg,
+        closure=tgba.closure,
     )
 
 

@@ -95,10 +95,11 @@ def test_the_pattern_totals():
     """The LDBA totals bench/compile.py reports (445 and 98 with the identity order only, 401
     and 79 with every order and simulation, 355 and 74 with the initial component over the
     TGBA, 322 and 74 with the W and M rewrites of the suspension closure, 307 and 66 once
-    transient states could take their partner's acceptance, before settled states)."""
+    transient states could take their partner's acceptance, 294 and 66 with settled states,
+    before the pruned breakpoint DBA)."""
     dac = read_formulas(DATA / "dac_patterns.ltl")
     p = read_formulas(DATA / "p_patterns.ltl")
-    assert sum(len(to_ldba(t).states) for t in dac) == 294
+    assert sum(len(to_ldba(t).states) for t in dac) == 284
     assert sum(len(to_ldba(t).states) for t in p) == 66
 
 
@@ -189,3 +190,21 @@ def test_settled_states_leave_the_initial_component():
         initial = [len(a.states) - len(a.accepting_component) for a in (plain, settled)]
         assert initial[1] < initial[0]
         assert any("G !p0" in n for n in settled.states)
+
+
+def test_the_pruned_breakpoint_dba_where_it_is_complete():
+    """G(p0 -> F(p1 & X F p2)) has a DBA: the breakpoint construction on every run, with the
+    run that keeps putting off p1 pruned beside one waiting for p2 (its formula implies the
+    other's), gives one of 5 states, and the product check proves it complete. F G a has no
+    DBA and G(p0 -> F(p1 & !p2 & X(!p2 U p3))) none this way: the check says so (None)."""
+    from ltl2rm.ldba import breakpoint_dba
+
+    f = parse("G(p0 -> F(p1 & X F p2))")
+    dba = breakpoint_dba(nba_of(f), tgba_of(f))
+    assert dba is not None and dba.is_deterministic and len(dba.states) == 5
+    assert to_ldba(f).is_deterministic and len(to_ldba(f).states) == 5
+    for text in ("F G a", "G(p0 -> F(p1 & !p2 & X(!p2 U p3)))"):
+        g = parse(text)
+        assert breakpoint_dba(nba_of(g), tgba_of(g)) is None
+    # the limit: no candidate beyond it
+    assert breakpoint_dba(nba_of(f), tgba_of(f), limit=4) is None

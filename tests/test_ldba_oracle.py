@@ -19,7 +19,7 @@ from oracle import ldba_accepts, random_formula, random_lasso, read_formulas, sa
 
 from ltl2rm import parse, to_ldba
 from ltl2rm.nba import nba_of, nbas_of, tgba_of
-from ltl2rm.ldba import semi_determinize, semi_determinize_tgba
+from ltl2rm.ldba import breakpoint_dba, semi_determinize, semi_determinize_tgba
 
 DATA = Path(__file__).parent / "data"
 PATTERNS = read_formulas(DATA / "dac_patterns.ltl") + read_formulas(DATA / "p_patterns.ltl")
@@ -40,6 +40,8 @@ def _agree(text: str, lassos: int, seed: int) -> None:
     over = [semi_determinize(a, over=tgba_of(f)) for a in nbas_of(f)]
     over += [semi_determinize(a, over=o, settle=True) for a in nbas_of(f)[:2]
              for o in (None, tgba_of(f))]
+    # the pruned breakpoint DBA, where its completeness check passes
+    over += [d for a in nbas_of(f) if (d := breakpoint_dba(a, tgba_of(f))) is not None]
     for _ in range(lassos):
         prefix, loop = random_lasso(rng, atoms)
         expected = satisfies(f, prefix, loop)
@@ -76,6 +78,8 @@ def test_random_formulas_thousands_of_words():
             semi_determinize(nba_of(f), over=over, settle=settle)
             for over in (None, tgba_of(f)) for settle in (False, True)
         ]
+        dba = breakpoint_dba(nba_of(f), tgba_of(f))
+        forced += [dba] if dba is not None else []
         for _ in range(20):
             prefix, loop = random_lasso(rng, ["a", "b", "c"])
             expected = satisfies(f, prefix, loop)

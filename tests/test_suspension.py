@@ -90,3 +90,21 @@ def test_rewritten_ldbas_accept_exactly_the_models(f) -> None:
     for _ in range(12):
         prefix, loop = random_lasso(rng, ["a", "b", "c"])
         assert ldba_accepts(ldba, prefix, loop) is satisfies(f, prefix, loop), (prefix, loop)
+
+
+def test_implications_between_eventualities_and_invariants():
+    """The rules `TGBA.implied` and the pruned breakpoint DBA rest on, by hand: F(b & X F c)
+    -> F c (x U y -> F z when y -> F z; X x -> F z when x -> F z), G a -> X G a, G(a & b) ->
+    b R a; and not the converses."""
+    closure, _ = closure_of(parse("a & b & c"), suspension=True)
+
+    def node(text):
+        return closure.add(parse(text))
+
+    assert closure.implies(node("F(b & X F c)"), node("F c"))
+    assert not closure.implies(node("F c"), node("F(b & X F c)"))
+    assert closure.implies(node("X F c"), node("F c"))
+    assert not closure.implies(node("F c"), node("X F c"))
+    assert closure.implies(node("G a"), node("X G a"))
+    assert closure.implies(node("G a"), node("b R a"))
+    assert not closure.implies(node("b R a"), node("G a"))
