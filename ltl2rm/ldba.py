@@ -132,7 +132,7 @@ def to_ldba(formula: Formula | str) -> LDBA:
         smallest = min(nbas, key=nba_size)
         tgba = tgba_of(f)
         candidates = [
-            semi_determinize(smallest, text, over, settle)
+            semi_determinize(smallest, text, over, settle, tgba)
             for over in (None, tgba) for settle in (False, True)
         ]
         # a deterministic Buchi automaton where the breakpoint construction on every run
@@ -194,7 +194,11 @@ def ldba_of_nba(nba: NBA, text: str = "") -> LDBA:
 
 
 def semi_determinize(
-    nba: NBA, text: str = "", over: TGBA | None = None, settle: bool = False
+    nba: NBA,
+    text: str = "",
+    over: TGBA | None = None,
+    settle: bool = False,
+    tgba: TGBA | None = None,
 ) -> LDBA:
     """Step 3 of the module docstring (Courcoubetis & Yannakakis breakpoint construction).
 
@@ -207,8 +211,13 @@ def semi_determinize(
     the prefix read reaches that origin. Complete: every NBA state that a run reaches has an
     origin in T (runs of the quotients are images of runs of the degeneralisation), so the
     jumps along an accepting run are all there and the argument of the module docstring holds.
+
+    With `settle`, a subset state also loses the states whose language a settled member's
+    holds (syntactic implication between TGBA states: those of `over`, or of `tgba` through
+    the NBA's origins): the jump to that member's copy accepts all they would.
     """
     alg = nba.alg
+    tgba = tgba or over
     parts = components(nba.graph())
     scc_of = parts.of
     # the accepting component follows only runs that stay in the SCC of the jump (see module)
@@ -221,19 +230,27 @@ def semi_determinize(
     # initial component: subset construction, of the NBA or the TGBA; jump targets per state
     if over is None:
         post_all: Posts = [[(1 << t, g) for t, g in row] for row in nba.succ]
-        subsets, sub_rows = _subset_construction(1 << nba.initial, post_all, alg, settled)
+        covered = _covered_nba(nba, tgba, settled) if tgba is not None and settled else None
+        subsets, sub_rows = _subset_construction(
+            1 << nba.initial, post_all, alg, settled, covered
+        )
         targets = [s & (final | settled) for s in subsets]
         names = nba.names
     else:
         if len(nba.origins) != len(nba.names):
             raise ValueError("semi_determinize over a TGBA needs the NBA's origins")
-        # a TGBA state all of whose NBA copies are settled is settled
-        settled_t = _mask(
-            t for t in range(len(over.names))
-            if all(settled >> q & 1 for q in range(len(nba.names)) if nba.origins[q] >> t & 1)
-        )
+        # a TGBA state with NBA copies, all of them settled, is settled (one with none, which
+        # the NBA's reductions merged away, moves on: its successors may have copies)
+        settled_t = 0
+        for t in range(len(over.names)) if settled else ():
+            copies = [q for q in range(len(nba.names)) if nba.origins[q] >> t & 1]
+            if copies and all(settled >> q & 1 for q in copies):
+                settled_t |= 1 << t
         post_tgba: Posts = [[(1 << t, g) for t, _, g in row] for row in over.succ]
-        subsets, sub_rows = _subset_construction(1 << over.initial, post_tgba, alg, settled_t)
+        covered = [i & settled_t for i in over.implied()] if settled_t else None
+        subsets, sub_rows = _subset_construction(
+            1 << over.initial, post_tgba, alg, settled_t, covered
+        )
         targets = [
             _mask(
                 q for q in range(len(nba.names))
@@ -262,6 +279,22 @@ def semi_determinize(
         accepting,
         text,
     )
+
+
+def _covered_nba(nba: NBA, tgba: TGBA, settled: int) -> list[int] | None:
+    """Per NBA state q, the settled states other than q whose language holds q's: a copy of
+    the same TGBA state (equal languages), or one whose origin q's origin implies."""
+    n = len(nba.names)
+    if len(nba.origins) != n:
+        return None
+    implied = tgba.implied()
+    out = []
+    for q in range(n):
+        holds = nba.origins[q]
+        for x in bits(nba.origins[q]):
+            holds |= implied[x]
+        out.append(_mask(z for z in bits(settled) if z != q and nba.origins[z] & holds))
+    return out
 
 
 def _settled(nba: NBA, parts: Components, post_in: Posts) -> int:
@@ -375,16 +408,43 @@ def _assemble(
     ]
     epsilon = sorted({(i, target(p)) for i, s in enumerate(reps) for p in eps[s] if live[p]})
     names = [sub_names[s] if s < m else acc_names[s - m] for s in reps]
+    in_acc = [s >= m for s in reps]
+    edges, epsilon, kept = _skip_waiting_rooms(edges, epsilon, in_acc)
     return LDBA(
         atoms=atoms,
-        states=unique_names(names),
+        states=unique_names([names[i] for i in kept]),
         initial=0,
         edges=_edges(edges, alg),
         epsilon=tuple(epsilon),
-        accepting=frozenset(i for i, s in enumerate(reps) if accepts[i]),
-        accepting_component=frozenset(i for i, s in enumerate(reps) if s >= m),
+        accepting=frozenset(j for j, i in enumerate(kept) if accepts[i]),
+        accepting_component=frozenset(j for j, i in enumerate(kept) if in_acc[i]),
         formula=text,
     )
+
+
+def _skip_waiting_rooms(
+    edges: list[list[tuple[int, Guard]]], epsilon: list[tuple[int, int]], in_acc: list[bool]
+) -> tuple[list[list[tuple[int, Guard]]], list[tuple[int, int]], list[int]]:
+    """Initial-component states without letter-moves and with one epsilon-move (a set of
+    settled states with one jump, such as {true}) only wait for that jump: the moves into one
+    go straight to its target instead (a letter-move into the accepting component; the
+    letter-moves stay deterministic), and it goes. The initial state stays. Returns the
+    moves, the epsilon-moves and the old numbers of the states kept, all renumbered."""
+    n = len(edges)
+    jumps: dict[int, list[int]] = {}
+    for src, dst in epsilon:
+        jumps.setdefault(src, []).append(dst)
+    skip = {
+        i: jumps[i][0] for i in range(1, n)
+        if not in_acc[i] and not edges[i] and len(jumps.get(i, ())) == 1
+    }
+    if not skip:
+        return edges, epsilon, list(range(n))
+    kept = [i for i in range(n) if i not in skip]
+    new = {old: j for j, old in enumerate(kept)}
+    out = [[(new[skip.get(t, t)], g) for t, g in edges[i]] for i in kept]
+    eps = sorted((new[src], new[dst]) for src, dst in epsilon if src not in skip)
+    return out, eps, kept
 
 
 def _alg_of(rows: Sequence[Moves], atoms: tuple[str, ...]) -> Booleans:
@@ -427,10 +487,25 @@ def _merge_bisimilar(
 
 
 def _subset_construction(
-    start: int, posts: Posts, alg: Booleans, settled: int = 0
+    start: int,
+    posts: Posts,
+    alg: Booleans,
+    settled: int = 0,
+    covered: list[int] | None = None,
 ) -> tuple[list[int], list[Moves]]:
     """Reachable subsets from `start` and their moves (index of the successor subset); the
-    states in `settled` have no moves here (their jumps follow them)."""
+    states in `settled` have no moves here (their jumps follow them), and a state whose
+    `covered` mask meets another member of its set leaves it (that member's jump accepts all
+    it would; of two that cover each other, the first stays)."""
+
+    def trim(states: int) -> int:
+        if covered is not None:
+            for q in bits(states):
+                if covered[q] & states & ~(1 << q):
+                    states &= ~(1 << q)
+        return states
+
+    start = trim(start)
     subsets = [start]
     index = {start: 0}
     rows: list[Moves] = []
@@ -439,6 +514,7 @@ def _subset_construction(
         row: Moves = []
         moving = subsets[i] & ~settled
         for t, g in _by_first_letter(partition(_post_items(moving, posts), alg), alg):
+            t = trim(t)
             if not t:
                 continue
             if t not in index:

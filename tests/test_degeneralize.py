@@ -96,10 +96,11 @@ def test_the_pattern_totals():
     and 79 with every order and simulation, 355 and 74 with the initial component over the
     TGBA, 322 and 74 with the W and M rewrites of the suspension closure, 307 and 66 once
     transient states could take their partner's acceptance, 294 and 66 with settled states,
-    before the pruned breakpoint DBA)."""
+    284 and 66 with the pruned breakpoint DBA; then waiting rooms skipped and subsets trimmed
+    by settled states, and a TGBA state without NBA copies no longer taken for settled: 284)."""
     dac = read_formulas(DATA / "dac_patterns.ltl")
     p = read_formulas(DATA / "p_patterns.ltl")
-    assert sum(len(to_ldba(t).states) for t in dac) == 284
+    assert sum(len(to_ldba(t).states) for t in dac) == 284  # 23: 9 -> 7; 50, 55: 12 -> 13
     assert sum(len(to_ldba(t).states) for t in p) == 66
 
 
@@ -208,3 +209,17 @@ def test_the_pruned_breakpoint_dba_where_it_is_complete():
         assert breakpoint_dba(nba_of(g), tgba_of(g)) is None
     # the limit: no candidate beyond it
     assert breakpoint_dba(nba_of(f), tgba_of(f), limit=4) is None
+
+
+def test_waiting_rooms_and_covered_states_leave_the_initial_component():
+    """G !p0 | F(p0 & (!p1 W p2)): once p0 & p2 is read, the formula holds whatever follows.
+    The subsets holding the settled state `true` lose every other member (its jump accepts
+    all), and the set {true} that only waits for its jump goes: the moves into it lead to the
+    accepting component's `true` instead. 9 states before, 7 now."""
+    f = parse("G !p0 | F(p0 & (!p1 W p2))")
+    ldba = to_ldba(f)
+    assert len(ldba.states) == 7
+    initial = [ldba.states[q] for q in range(len(ldba.states)) if q not in ldba.accepting_component]
+    assert not any("true" in name for name in initial)
+    (true,) = [q for q in ldba.accepting_component if ldba.states[q] == "true"]
+    assert any(e.target == true and e.source not in ldba.accepting_component for e in ldba.edges)
