@@ -57,6 +57,12 @@ the last breakpoint, and the level i advances at each breakpoint; jumps go only 
 accepting SCCs (an accepting run ends in one). `to_ldba` no longer builds it: on the DAC and
 BEEM patterns it never gave a smaller LDBA than the two above.
 
+Given the TGBA's syntactic implications between states (`TGBA.implied`), a jump's breakpoint
+automaton may also leave out the runs whose state's language lies inside another tracked
+state's (`_breakpoints(bigger=...)`), where a product check shows that the pruned automaton
+still accepts every word the jumped-to state accepts inside its SCC; elsewhere the jump goes
+to the plain one (G((p0 & X F p1) -> X F(p1 & F p2)): 17 -> 11 states).
+
 One more candidate has every state in the accepting component: the breakpoint construction
 started at the initial state over every run, with runs inside a bigger state's language not
 followed (`breakpoint_dba`); it is kept only where a product check proves it complete
@@ -213,8 +219,10 @@ def semi_determinize(
     jumps along an accepting run are all there and the argument of the module docstring holds.
 
     With `settle`, a subset state also loses the states whose language a settled member's
-    holds (syntactic implication between TGBA states: those of `over`, or of `tgba` through
-    the NBA's origins): the jump to that member's copy accepts all they would.
+    holds (syntactic implication between TGBA states: those of `tgba`, by default `over`,
+    through the NBA's origins): the jump to that member's copy accepts all they would. The
+    same implications prune the jumps' breakpoint automata where that is checked complete
+    (`_breakpoints`); without a TGBA neither happens.
     """
     alg = nba.alg
     tgba = tgba or over
@@ -261,9 +269,11 @@ def semi_determinize(
         names = over.names
 
     # accepting component: breakpoints reached by the jumps
-    pairs, jumps, pair_rows = _breakpoints(targets, post_in, final, parts, nba)
+    bigger = _bigger(nba, tgba) if tgba is not None else None
+    pairs, jumps, pair_rows = _breakpoints(targets, post_in, final, parts, nba, bigger)
     accepting = {
-        j for j, (r, b) in enumerate(pairs.items) if (b == r and r) or (b == COPY and r & final)
+        j for j, (r, b, _) in enumerate(pairs.items)
+        if (b == r and r) or (b == COPY and r & final)
     }
 
     def pair_name(r: int, b: int) -> str:
@@ -274,7 +284,7 @@ def semi_determinize(
         [_set_name(names, s) for s in subsets],
         sub_rows,
         jumps,
-        [pair_name(r, b) for r, b in pairs.items],
+        [pair_name(r, b) + (" '" if pruned else "") for r, b, pruned in pairs.items],
         pair_rows,
         accepting,
         text,
@@ -324,11 +334,25 @@ COPY = -1  # marks an accepting-component state that copies one NBA state (no br
 
 
 def _breakpoints(
-    targets: list[int], post_in: Posts, final: int, parts: Components, nba: NBA
-) -> tuple[Numbering[tuple[int, int]], list[list[int]], list[Moves]]:
-    """The breakpoint pairs (R, B) reached by the jumps, the jumps of each initial-component
-    state (to the NBA states in its bitmask of `targets`), and the pairs' moves. `post_in`
-    keeps each NBA state's SCC only."""
+    targets: list[int],
+    post_in: Posts,
+    final: int,
+    parts: Components,
+    nba: NBA,
+    bigger: list[int] | None = None,
+) -> tuple[Numbering[tuple[int, int, bool]], list[list[int]], list[Moves]]:
+    """The breakpoint states (R, B, pruned) reached by the jumps, the jumps of each
+    initial-component state (to the NBA states in its bitmask of `targets`), and their
+    moves. `post_in` keeps each NBA state's SCC only.
+
+    With `bigger` (per NBA state, the states whose languages hold its own), a jump target q
+    whose *pruned* breakpoint automaton (runs inside a bigger state's language not followed,
+    as in `breakpoint_dba`) accepts every word that q accepts inside its SCC, checked by
+    `_nba_included`, jumps into that one instead (flag `pruned`). Sound, as every breakpoint
+    automaton over a subset of the runs; complete: an accepting run jumps at one of its
+    accepting states q, either checked (then the pruned automaton accepts what q does) or
+    not (then the plain ones at the run's later accepting states do, by the module's
+    argument, which only needs those jumps)."""
     alg, n = nba.alg, len(nba.names)
     # An SCC in which the NBA is already deterministic needs no breakpoint: the jump goes to a
     # copy of the state (pair (q, COPY)) that follows the SCC's only run (as Seminator does).
@@ -339,29 +363,71 @@ def _breakpoints(
             if union & g != alg.false:
                 det[parts.of[q]] = False
             union = union | g
-    pair: Numbering[tuple[int, int]] = Numbering()
+    low = (1 << n) - 1
+
+    def kept(states: int) -> int:
+        assert bigger is not None
+        return _mask(q for q in bits(states) if not bigger[q] & states)
+
+    def step(r: int, b: int, pruned: bool) -> list[tuple[tuple[int, int], Guard]]:
+        if b == COPY:
+            return [((r2, COPY), g) for r2, g in partition(_post_items(r, post_in), alg) if r2]
+        # R' on the low bits, the successors of the base on the high ones, in one split
+        base = 0 if b == r else b
+        items = _post_items(r, post_in) + _post_items(base, post_in, shift=n)
+        moves = []
+        for both, g in partition(items, alg):
+            r2 = kept(both & low) if pruned else both & low
+            if r2:
+                moves.append(((r2, ((both >> n) | (r2 & final)) & r2), g))
+        return list(merge(moves, alg).items())
+
+    checked: dict[int, bool] = {}
+
+    def prunes(q: int) -> bool:
+        """Whether q's pruned breakpoint automaton accepts all q accepts in its SCC."""
+        if bigger is None or not any(bigger):
+            return False
+        if q not in checked:
+            local: Numbering[tuple[int, int]] = Numbering()
+            local((1 << q, 0))
+            rows: list[Moves] = []
+            while len(rows) < len(local.items) <= _CHECK_LIMIT:
+                r, b = local.items[len(rows)]
+                rows.append([(local(p), g) for p, g in step(r, b, True)])
+            inside = NBA(
+                atoms=nba.atoms,
+                names=nba.names,
+                initial=q,
+                succ=tuple(tuple((_bit_index(t), g) for t, g in row) for row in post_in),
+                accepting=nba.accepting,
+                alg=alg,
+            )
+            acc = {j for j, (r, b) in enumerate(local.items) if b == r and r}
+            checked[q] = len(rows) == len(local.items) and _nba_included(inside, rows, acc)
+        return checked[q]
+
+    pair: Numbering[tuple[int, int, bool]] = Numbering()
     jumps = [
-        [pair((1 << q, COPY if det[parts.of[q]] else 0)) for q in bits(s)] for s in targets
+        [
+            pair((1 << q, COPY, False) if det[parts.of[q]] else (1 << q, 0, prunes(q)))
+            for q in bits(s)
+        ]
+        for s in targets
     ]
     pair_rows: list[Moves] = []
-    low = (1 << n) - 1
     while len(pair_rows) < len(pair.items):
-        r, b = pair.items[len(pair_rows)]
-        moves: list[tuple[tuple[int, int], Guard]] = []
-        if b == COPY:
-            for r2, g in partition(_post_items(r, post_in), alg):
-                if r2:
-                    moves.append(((r2, COPY), g))
-        else:
-            # R' on the low bits, the successors of the base on the high ones, in one split
-            base = 0 if b == r else b
-            items = _post_items(r, post_in) + _post_items(base, post_in, shift=n)
-            for both, g in partition(items, alg):
-                r2 = both & low
-                if r2:
-                    moves.append(((r2, (both >> n) | (r2 & final)), g))
+        r, b, pruned = pair.items[len(pair_rows)]
+        moves = [((r2, b2, pruned), g) for (r2, b2), g in step(r, b, pruned)]
         pair_rows.append([(pair(p), g) for p, g in _by_first_letter(moves, alg)])
     return pair, jumps, pair_rows
+
+
+_CHECK_LIMIT = 64  # states of a pruned breakpoint automaton built to check a jump target
+
+
+def _bit_index(bit: int) -> int:
+    return bit.bit_length() - 1
 
 
 def _post_items(states: int, posts: Posts, shift: int = 0) -> list[tuple[int, Guard]]:
@@ -669,11 +735,18 @@ def _bigger(nba: NBA, tgba: TGBA) -> list[int]:
     for q in range(n):
         for x in bits(nba.origins[q]):
             origin_implied[q] |= implied[x]
+    # of two states of equal language, the one whose formula has more members (more of the
+    # progress made is written in it), then the later one, is the bigger: pruning the one
+    # that has made progress on an obligation keeps a run that never does
+    size = [
+        max((bin(tgba.masks[x]).count("1") for x in bits(nba.origins[q])), default=0)
+        for q in range(n)
+    ]
     bigger = [0] * n
     for q in range(n):
         for s in range(n):
             if s != q and nba.origins[s] & origin_implied[q]:
-                if not nba.origins[q] & origin_implied[s] or s < q:
+                if not nba.origins[q] & origin_implied[s] or (size[s], s) > (size[q], q):
                     bigger[q] |= 1 << s
     return bigger
 

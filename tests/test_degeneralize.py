@@ -97,10 +97,12 @@ def test_the_pattern_totals():
     TGBA, 322 and 74 with the W and M rewrites of the suspension closure, 307 and 66 once
     transient states could take their partner's acceptance, 294 and 66 with settled states,
     284 and 66 with the pruned breakpoint DBA; then waiting rooms skipped and subsets trimmed
-    by settled states, and a TGBA state without NBA copies no longer taken for settled: 284)."""
+    by settled states, and a TGBA state without NBA copies no longer taken for settled: 284
+    (23: 9 -> 7; 50, 55: 12 -> 13); pruned jump automata where complete: 278 (41: 17 -> 11),
+    the issue's target (1.3 x 214 = 278.2)."""
     dac = read_formulas(DATA / "dac_patterns.ltl")
     p = read_formulas(DATA / "p_patterns.ltl")
-    assert sum(len(to_ldba(t).states) for t in dac) == 284  # 23: 9 -> 7; 50, 55: 12 -> 13
+    assert sum(len(to_ldba(t).states) for t in dac) == 278
     assert sum(len(to_ldba(t).states) for t in p) == 66
 
 
@@ -173,8 +175,10 @@ def test_initial_component_over_the_tgba_is_its_subset_construction():
     }
     assert {ldba.states[q] for q in initial} < sets
     assert (len(initial), len(seen)) == (5, 6)
-    assert len(ldba.states) == 15  # 16 with the NBA's own subsets (5 + 10 against 6 + 10)
+    # 16 with the NBA's own subsets (6 + 10) and no pruning; over the TGBA, whose
+    # implications also prune the jumps' breakpoint automata where that is complete: 5 + 5
     assert len(semi_determinize(nba_of(f)).states) == 16
+    assert len(ldba.states) == 10
     with pytest.raises(ValueError, match="origins"):
         semi_determinize(replace(nba_of(f), origins=()), over=tgba)
 
@@ -223,3 +227,22 @@ def test_waiting_rooms_and_covered_states_leave_the_initial_component():
     assert not any("true" in name for name in initial)
     (true,) = [q for q in ldba.accepting_component if ldba.states[q] == "true"]
     assert any(e.target == true and e.source not in ldba.accepting_component for e in ldba.edges)
+
+
+def test_pruned_jump_automata_where_the_check_passes():
+    """G((p0 & X F p1) -> X F(p1 & F p2)): the breakpoint automata the jumps go to follow no
+    run inside a bigger state's language where `_nba_included` proves that this accepts all
+    the jump's state accepts in its SCC (names marked '). 17 states before, 11 now; without
+    the TGBA's implications nothing is pruned."""
+    from ltl2rm.ldba import semi_determinize
+
+    f = parse("G((p0 & X F p1) -> X F(p1 & F p2))")
+    ldba = to_ldba(f)
+    assert len(ldba.states) == 11
+    assert any(name.endswith("'") for name in ldba.states)
+    plain = semi_determinize(nba_of(f), settle=True)
+    assert not any(name.endswith("'") for name in plain.states)
+    rng = random.Random(41)
+    for _ in range(300):
+        prefix, loop = random_lasso(rng, sorted(f.atoms()))
+        assert ldba_accepts(ldba, prefix, loop) is satisfies(f, prefix, loop), (prefix, loop)
