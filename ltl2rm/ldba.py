@@ -137,9 +137,14 @@ def to_ldba(formula: Formula | str) -> LDBA:
         # they are not built.
         smallest = min(nbas, key=nba_size)
         tgba = tgba_of(f)
+        # variants that cannot differ are not built: nothing to settle, or one NBA state
+        # per TGBA state (the two subset constructions are the same)
+        settles = (False, True) if _settled(smallest) else (False,)
+        one_to_one = sorted(smallest.origins) == [1 << t for t in range(len(tgba.names))]
+        overs = (None,) if one_to_one else (None, tgba)
         candidates = [
             semi_determinize(smallest, text, over, settle, tgba)
-            for over in (None, tgba) for settle in (False, True)
+            for over in overs for settle in settles
         ]
         # a deterministic Buchi automaton where the breakpoint construction on every run
         # gives one the product check proves complete (`breakpoint_dba`), if smaller
@@ -255,7 +260,7 @@ def semi_determinize(
             if copies and all(settled >> q & 1 for q in copies):
                 settled_t |= 1 << t
         post_tgba: Posts = [[(1 << t, g) for t, _, g in row] for row in over.succ]
-        covered = [i & settled_t for i in over.implied()] if settled_t else None
+        covered = [i & settled_t for i in over.implied] if settled_t else None
         subsets, sub_rows = _subset_construction(
             1 << over.initial, post_tgba, alg, settled_t, covered
         )
@@ -297,7 +302,7 @@ def _covered_nba(nba: NBA, tgba: TGBA, settled: int) -> list[int] | None:
     n = len(nba.names)
     if len(nba.origins) != n:
         return None
-    implied = tgba.implied()
+    implied = tgba.implied
     out = []
     for q in range(n):
         holds = nba.origins[q]
@@ -307,11 +312,19 @@ def _covered_nba(nba: NBA, tgba: TGBA, settled: int) -> list[int] | None:
     return out
 
 
-def _settled(nba: NBA, parts: Components, post_in: Posts) -> int:
+def _settled(
+    nba: NBA, parts: Components | None = None, post_in: Posts | None = None
+) -> int:
     """The states of bottom SCCs (no move leaves them) in which the NBA is deterministic: a
     run that enters one stays, on the one path the letters give, so a jump to a copy of the
     state it entered follows it exactly, accepting or not yet. The initial component offers
     that jump where the state appears and tracks it no further."""
+    if parts is None or post_in is None:
+        parts = components(nba.graph())
+        post_in = [
+            [(1 << t, g) for t, g in row if parts.of[t] == parts.of[q]]
+            for q, row in enumerate(nba.succ)
+        ]
     det = [True] * len(parts.members)
     bottom = [True] * len(parts.members)
     for q, row in enumerate(nba.succ):
@@ -730,7 +743,7 @@ def _bigger(nba: NBA, tgba: TGBA) -> list[int]:
     n = len(nba.names)
     if len(nba.origins) != n:
         return [0] * n
-    implied = tgba.implied()
+    implied = tgba.implied
     origin_implied = [0] * n
     for q in range(n):
         for x in bits(nba.origins[q]):

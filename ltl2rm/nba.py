@@ -200,9 +200,11 @@ class TGBA:
     # the table `masks` index (for `implied`); not part of the automaton's identity
     closure: Closure | None = field(default=None, compare=False, repr=False)
 
+    @functools.cached_property
     def implied(self) -> list[int]:
         """Per state q, the states s != q whose formula q's implies, as a bitmask (a sound,
-        incomplete syntactic test, `Closure.clause_implies`): L(q) is inside L(s) there."""
+        incomplete syntactic test, `Closure.clause_implies`): L(q) is inside L(s) there.
+        Worked out once per automaton."""
         n, c = len(self.names), self.closure
         if c is None:
             return [0] * n
@@ -554,9 +556,15 @@ def nbas_of(
     orders = list(itertools.permutations(range(k))) if k <= ORDERS_UP_TO else [tuple(range(k))]
     out: list[NBA] = []
     seen = set()
+    seen_raw = set()  # orders often give the same counter construction: reduce it once
     for cache in (False, True):
         for order in orders:
-            nba = reduce_nba(degeneralize(tgba, order, cache))
+            raw = degeneralize(tgba, order, cache)
+            raw_key = (raw.initial, raw.succ, raw.accepting)
+            if raw_key in seen_raw:
+                continue
+            seen_raw.add(raw_key)
+            nba = reduce_nba(raw)
             key = (nba.initial, nba.succ, nba.accepting)
             if key not in seen:
                 seen.add(key)
