@@ -195,3 +195,20 @@ def test_a_random_policy_uses_the_epsilon_entry_about_half_the_time_it_is_offere
 def test_bad_arguments() -> None:
     with pytest.raises(ValueError, match="satisfied_after must be >= 1"):
         product("G F a", satisfied_after=0)
+
+
+def test_a_letter_move_into_the_accepting_component_needs_no_epsilon_entry() -> None:
+    """G !a | F(a & (!h W b)): after a and then b (steps 5 and 10, driving right) the formula
+    holds whatever follows. The LDBA goes there by a letter-move from its initial component
+    into `true` (the waiting state {true} and its jump are skipped): the product follows that
+    move with no epsilon choice, and every step after is accepting."""
+    env = product("G !a | F(a & (!h W b))")
+    ldba = env.ldba
+    (true,) = [q for q in ldba.accepting_component if ldba.states[q] == "true"]
+    assert any(e.target == true and e.source not in ldba.accepting_component
+               for e in ldba.edges)
+    env.reset(seed=0)
+    infos = drive(env, [R] * 12, epsilon=[-1.0] * 12)  # never take an epsilon-move
+    assert [i["ldba_state"] == true for i in infos] == [False] * 9 + [True] * 3
+    assert [i["accepting"] for i in infos] == [False] * 9 + [True] * 3
+    assert not any(i["epsilon"] or i["violation"] for i in infos)
