@@ -160,7 +160,27 @@ class Group:
 
 
 def _settings_key(config: dict[str, Any]) -> tuple[tuple[str, str], ...]:
+    config = _completed(config)
     return tuple(sorted((k, repr(v)) for k, v in config.items() if k not in NOT_A_SETTING))
+
+
+def _completed(config: dict[str, Any]) -> dict[str, Any]:
+    """The config with the fields it lacks at today's defaults: a run written before a field
+    existed ran as its default runs now (every field added so far kept the earlier behaviour
+    at its default: `aids: map`, `extend_factor: 1`, `pi0: baseline`, the trust-region knobs
+    of algorithms that came later), so it pools with today's runs of the same setting."""
+    return {**_defaults(), **config}
+
+
+def _defaults() -> dict[str, Any]:
+    from fspo.config import TrainConfig
+
+    out: dict[str, Any] = {}
+    for name, info in TrainConfig.model_fields.items():
+        if not info.is_required():
+            value = info.get_default(call_default_factory=True)
+            out[name] = list(value) if isinstance(value, tuple) else value
+    return out
 
 
 def group_runs(runs: Sequence[Run]) -> list[Group]:
@@ -182,6 +202,7 @@ def group_runs(runs: Sequence[Run]) -> list[Group]:
 
 def _label(config: dict[str, Any], siblings: Sequence[dict[str, Any]], most: int = 3) -> str:
     """`k=v` of the fields in which `siblings` differ (the first `most` of them)."""
+    config, siblings = _completed(config), [_completed(c) for c in siblings]
     keys = sorted({k for c in siblings for k in c if k not in NOT_A_SETTING})
     differing = [k for k in keys if len({repr(c.get(k)) for c in siblings}) > 1]
     shown = ", ".join(f"{k}={config.get(k)}" for k in differing[:most])

@@ -77,6 +77,19 @@ def test_runs_are_found_under_a_sweep_and_grouped_by_setting(sweep: Path) -> Non
     ]
 
 
+def test_a_run_from_before_a_field_existed_pools_at_its_default(tmp_path: Path) -> None:
+    """A config without `aids` (written before the field) is the default's run (aids: map):
+    it pools with today's seed that says `aids: map`, and not with one that says `none`."""
+    new = {**cfg("sac_lag", 1), "aids": "map"}
+    old = cfg("sac_lag", 0)
+    assert "aids" not in old
+    none = {**cfg("sac_lag", 2), "aids": "none"}
+    for name, c in (("old-0", old), ("new-1", new), ("none-2", none)):
+        phase(tmp_path / name, [(8, 1, 1)], 8, 10.0, c)
+    groups = group_runs([load_run(tmp_path / n) for n in ("old-0", "new-1", "none-2")])
+    assert [(g.setting, g.seeds) for g in groups] == [("aids=map", [0, 1]), ("aids=none", [2])]
+
+
 def test_rates_against_hand_computed_figures(sweep: Path) -> None:
     table = build_table([load_run(p) for p in find_runs([sweep])], window=2)
     rows = {(r.algo, r.setting): r for r in table.rows}
