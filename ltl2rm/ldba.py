@@ -142,16 +142,18 @@ def to_ldba(formula: Formula | str) -> LDBA:
         settles = (False, True) if _settled(smallest) else (False,)
         one_to_one = sorted(smallest.origins) == [1 << t for t in range(len(tgba.names))]
         overs = (None,) if one_to_one else (None, tgba)
+        # first a deterministic Buchi automaton where the breakpoint construction on every
+        # run gives one the product check proves complete (`breakpoint_dba`): where there is
+        # one, a variant whose initial component alone outgrows it is given up (the subset
+        # constructions are exponential: G(p0 -> F(p1 & F(p2 & ... F p5))) has a DBA)
+        dba = breakpoint_dba(smallest, tgba, text, max(DBA_LIMIT, 8 * len(smallest.names)))
+        bound = len(dba.states) if dba is not None else None
         candidates = [
-            semi_determinize(smallest, text, over, settle, tgba)
-            for over in overs for settle in settles
+            a for over in overs for settle in settles
+            if (a := semi_determinize(smallest, text, over, settle, tgba, bound)) is not None
         ]
-        # a deterministic Buchi automaton where the breakpoint construction on every run
-        # gives one the product check proves complete (`breakpoint_dba`), if smaller
-        limit = min(len(a.states) for a in candidates) - 1
-        dba = breakpoint_dba(smallest, tgba, text, limit)
         if dba is not None:
-            candidates.append(dba)
+            candidates.append(dba)  # last: on ties the semi-deterministic one is kept
     # the smallest; on ties the first (the DFA's residual names read best)
     return min(candidates, key=lambda a: len(a.states))
 
@@ -210,7 +212,8 @@ def semi_determinize(
     over: TGBA | None = None,
     settle: bool = False,
     tgba: TGBA | None = None,
-) -> LDBA:
+    limit: int | None = None,
+) -> LDBA | None:
     """Step 3 of the module docstring (Courcoubetis & Yannakakis breakpoint construction).
 
     With `over`, the TGBA that `nba` degeneralises (its `origins` name the TGBA state of each
@@ -227,7 +230,8 @@ def semi_determinize(
     holds (syntactic implication between TGBA states: those of `tgba`, by default `over`,
     through the NBA's origins): the jump to that member's copy accepts all they would. The
     same implications prune the jumps' breakpoint automata where that is checked complete
-    (`_breakpoints`); without a TGBA neither happens.
+    (`_breakpoints`); without a TGBA neither happens. With `limit`, None as soon as the
+    initial component has more states than that (the LDBA would be larger).
     """
     alg = nba.alg
     tgba = tgba or over
@@ -244,9 +248,10 @@ def semi_determinize(
     if over is None:
         post_all: Posts = [[(1 << t, g) for t, g in row] for row in nba.succ]
         covered = _covered_nba(nba, tgba, settled) if tgba is not None and settled else None
-        subsets, sub_rows = _subset_construction(
-            1 << nba.initial, post_all, alg, settled, covered
-        )
+        built = _subset_construction(1 << nba.initial, post_all, alg, settled, covered, limit)
+        if built is None:
+            return None
+        subsets, sub_rows = built
         targets = [s & (final | settled) for s in subsets]
         names = nba.names
     else:
@@ -261,9 +266,10 @@ def semi_determinize(
                 settled_t |= 1 << t
         post_tgba: Posts = [[(1 << t, g) for t, _, g in row] for row in over.succ]
         covered = [i & settled_t for i in over.implied] if settled_t else None
-        subsets, sub_rows = _subset_construction(
-            1 << over.initial, post_tgba, alg, settled_t, covered
-        )
+        built = _subset_construction(1 << over.initial, post_tgba, alg, settled_t, covered, limit)
+        if built is None:
+            return None
+        subsets, sub_rows = built
         targets = [
             _mask(
                 q for q in range(len(nba.names))
@@ -571,11 +577,13 @@ def _subset_construction(
     alg: Booleans,
     settled: int = 0,
     covered: list[int] | None = None,
-) -> tuple[list[int], list[Moves]]:
+    limit: int | None = None,
+) -> tuple[list[int], list[Moves]] | None:
     """Reachable subsets from `start` and their moves (index of the successor subset); the
     states in `settled` have no moves here (their jumps follow them), and a state whose
     `covered` mask meets another member of its set leaves it (that member's jump accepts all
-    it would; of two that cover each other, the first stays)."""
+    it would; of two that cover each other, the first stays). None once there are more than
+    `limit` subsets."""
 
     def trim(states: int) -> int:
         if covered is not None:
@@ -599,6 +607,8 @@ def _subset_construction(
             if t not in index:
                 index[t] = len(subsets)
                 subsets.append(t)
+                if limit is not None and len(subsets) > limit:
+                    return None
             row.append((index[t], g))
         rows.append(row)
         i += 1
@@ -633,7 +643,9 @@ def semi_determinize_tgba(tgba: TGBA, text: str = "") -> LDBA:
     _, parts, good = tgba.accepting_components()
     post_all, post_in, post_mark = _marked_posts(tgba, parts, k)
     in_good = _mask(s for s in range(n) if good[parts.of[s]])
-    subsets, sub_rows = _subset_construction(1 << tgba.initial, post_all, alg)
+    built = _subset_construction(1 << tgba.initial, post_all, alg)
+    assert built is not None  # no limit
+    subsets, sub_rows = built
 
     triple: Numbering[tuple[int, int, int]] = Numbering()
     jumps = [[triple((1 << q, 0, 0)) for q in bits(s & in_good)] for s in subsets]
@@ -687,6 +699,9 @@ def _marked_posts(tgba: TGBA, parts: Components, k: int) -> tuple[Posts, Posts, 
                 if tgba.num_marks == 0 or m >> i & 1:
                     post_mark[i][s].append((1 << t, g))
     return post_all, post_in, post_mark
+
+
+DBA_LIMIT = 32  # states of a breakpoint DBA candidate at least (8 per NBA state beyond)
 
 
 def breakpoint_dba(nba: NBA, tgba: TGBA, text: str = "", limit: int = 64) -> LDBA | None:

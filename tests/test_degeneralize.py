@@ -246,3 +246,16 @@ def test_pruned_jump_automata_where_the_check_passes():
     for _ in range(300):
         prefix, loop = random_lasso(rng, sorted(f.atoms()))
         assert ldba_accepts(ldba, prefix, loop) is satisfies(f, prefix, loop), (prefix, loop)
+
+
+def test_a_dba_found_first_bounds_the_exponential_variants():
+    """G(p0 -> F(p1 & F(p2 & F(p3 & F p4)))): the pruned breakpoint DBA (28 states) is built
+    first, and the semi-deterministic variants give up once their initial component outgrows
+    it (446 states and 14 s before, at the start of this stop's work)."""
+    from ltl2rm.ldba import semi_determinize
+
+    f = parse("G(p0 -> F(p1 & F(p2 & F(p3 & F p4))))")
+    ldba = to_ldba(f)
+    assert ldba.is_deterministic and len(ldba.states) == 28
+    assert semi_determinize(nba_of(f), tgba=tgba_of(f), limit=28) is None
+    assert semi_determinize(nba_of(parse("G F a")), limit=28) is not None
