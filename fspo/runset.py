@@ -9,6 +9,7 @@ or by a sweep's trial (the same thing): `config.yaml` and `episodes.csv`, `updat
 from __future__ import annotations
 
 import csv
+import functools
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -172,6 +173,7 @@ def _completed(config: dict[str, Any]) -> dict[str, Any]:
     return {**_defaults(), **config}
 
 
+@functools.cache
 def _defaults() -> dict[str, Any]:
     from fspo.config import TrainConfig
 

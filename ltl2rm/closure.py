@@ -15,7 +15,7 @@ Letters are int bitmasks over `atoms` (see `ltl2rm.automata`).
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 
 from ltl2rm.ast import (
@@ -467,6 +467,14 @@ def _chain(op: type[And] | type[Or], parts: list[Formula]) -> Formula:
     out = parts[0]
     for p in parts[1:]:
         out = op(out, p)
+    return out
+
+
+def mask_of(states: Iterable[int]) -> int:
+    """The bitmask with the bits of `states` set (the inverse of `bits`)."""
+    out = 0
+    for q in states:
+        out |= 1 << q
     return out
 
 

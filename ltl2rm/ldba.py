@@ -81,12 +81,13 @@ one piece per distinct successor, never one step per letter.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Sequence
+from dataclasses import replace
 
 from ltl2rm.ast import Formula, to_spot
 from ltl2rm.automata import DFA, LDBA, Edge, NotObligationError, Status
 from ltl2rm.boolean import Booleans, Guard, alphabet, alphabet_of, merge, partition
-from ltl2rm.closure import bits
+from ltl2rm.closure import bits, mask_of
 from ltl2rm.dfa import clear_cache as dfa_cache_clear
 from ltl2rm.dfa import to_dfa
 from ltl2rm.graph import (
@@ -233,51 +234,16 @@ def semi_determinize(
     (`_breakpoints`); without a TGBA neither happens. With `limit`, None as soon as the
     initial component has more states than that (the LDBA would be larger).
     """
-    alg = nba.alg
     tgba = tgba or over
     parts = components(nba.graph())
-    scc_of = parts.of
     # the accepting component follows only runs that stay in the SCC of the jump (see module)
-    post_in: Posts = [
-        [(1 << t, g) for t, g in row if scc_of[t] == scc_of[q]] for q, row in enumerate(nba.succ)
-    ]
-    final = _mask(q for q in nba.accepting if parts.cyclic[scc_of[q]])
+    post_in = _inside_posts(nba, parts)
+    final = mask_of(q for q in nba.accepting if parts.cyclic[parts.of[q]])
     settled = _settled(nba, parts, post_in) if settle else 0
-
-    # initial component: subset construction, of the NBA or the TGBA; jump targets per state
-    if over is None:
-        post_all: Posts = [[(1 << t, g) for t, g in row] for row in nba.succ]
-        covered = _covered_nba(nba, tgba, settled) if tgba is not None and settled else None
-        built = _subset_construction(1 << nba.initial, post_all, alg, settled, covered, limit)
-        if built is None:
-            return None
-        subsets, sub_rows = built
-        targets = [s & (final | settled) for s in subsets]
-        names = nba.names
-    else:
-        if len(nba.origins) != len(nba.names):
-            raise ValueError("semi_determinize over a TGBA needs the NBA's origins")
-        # a TGBA state with NBA copies, all of them settled, is settled (one with none, which
-        # the NBA's reductions merged away, moves on: its successors may have copies)
-        settled_t = 0
-        for t in range(len(over.names)) if settled else ():
-            copies = [q for q in range(len(nba.names)) if nba.origins[q] >> t & 1]
-            if copies and all(settled >> q & 1 for q in copies):
-                settled_t |= 1 << t
-        post_tgba: Posts = [[(1 << t, g) for t, _, g in row] for row in over.succ]
-        covered = [i & settled_t for i in over.implied] if settled_t else None
-        built = _subset_construction(1 << over.initial, post_tgba, alg, settled_t, covered, limit)
-        if built is None:
-            return None
-        subsets, sub_rows = built
-        targets = [
-            _mask(
-                q for q in range(len(nba.names))
-                if nba.origins[q] & s and (final >> q & 1 or nba.origins[q] & s & settled_t)
-            )
-            for s in subsets
-        ]
-        names = over.names
+    built = _initial_component(nba, over, tgba, final, settled, limit)
+    if built is None:
+        return None
+    subsets, sub_rows, targets, names = built
 
     # accepting component: breakpoints reached by the jumps
     bigger = _bigger(nba, tgba) if tgba is not None else None
@@ -302,20 +268,88 @@ def semi_determinize(
     )
 
 
+def _initial_component(
+    nba: NBA, over: TGBA | None, tgba: TGBA | None, final: int, settled: int,
+    limit: int | None,
+) -> tuple[list[int], list[Moves], list[int], tuple[str, ...]] | None:
+    """The subset construction, of the NBA or of the TGBA `over`, and the jump targets of each
+    subset (NBA states, a bitmask) and the names its members come from (`semi_determinize`);
+    None where it grows past `limit`."""
+    alg = nba.alg
+    if over is None:
+        post_all: Posts = [[(1 << t, g) for t, g in row] for row in nba.succ]
+        covered = _covered_nba(nba, tgba, settled) if tgba is not None and settled else None
+        built = _subset_construction(1 << nba.initial, post_all, alg, settled, covered, limit)
+        if built is None:
+            return None
+        subsets, sub_rows = built
+        return subsets, sub_rows, [s & (final | settled) for s in subsets], nba.names
+    if len(nba.origins) != len(nba.names):
+        raise ValueError("semi_determinize over a TGBA needs the NBA's origins")
+    # a TGBA state with NBA copies, all of them settled, is settled (one with none, which
+    # the NBA's reductions merged away, moves on: its successors may have copies)
+    settled_t = 0
+    for t in range(len(over.names)) if settled else ():
+        copies = [q for q in range(len(nba.names)) if nba.origins[q] >> t & 1]
+        if copies and all(settled >> q & 1 for q in copies):
+            settled_t |= 1 << t
+    post_tgba: Posts = [[(1 << t, g) for t, _, g in row] for row in over.succ]
+    covered = [i & settled_t for i in over.implied] if settled_t else None
+    built = _subset_construction(1 << over.initial, post_tgba, alg, settled_t, covered, limit)
+    if built is None:
+        return None
+    subsets, sub_rows = built
+    targets = [
+        mask_of(
+            q for q in range(len(nba.names))
+            if nba.origins[q] & s and (final >> q & 1 or nba.origins[q] & s & settled_t)
+        )
+        for s in subsets
+    ]
+    return subsets, sub_rows, targets, over.names
+
+
+def _inside_posts(nba: NBA, parts: Components) -> Posts:
+    """Each NBA state's moves inside its own SCC, as (successor bit, letters)."""
+    return [
+        [(1 << t, g) for t, g in row if parts.of[t] == parts.of[q]]
+        for q, row in enumerate(nba.succ)
+    ]
+
+
+def _deterministic_sccs(parts: Components, post_in: Posts, alg: Booleans) -> list[bool]:
+    """Per SCC, whether the moves inside it are deterministic (pairwise disjoint per state)."""
+    det = [True] * len(parts.members)
+    for q, row in enumerate(post_in):
+        union = alg.false
+        for _, g in row:
+            if union & g != alg.false:
+                det[parts.of[q]] = False
+            union = union | g
+    return det
+
+
+def _origin_implied(nba: NBA, tgba: TGBA) -> list[int]:
+    """Per NBA state, the TGBA states its origins imply (`TGBA.implied`), as a bitmask."""
+    implied = tgba.implied
+    out = []
+    for q in range(len(nba.names)):
+        m = 0
+        for x in bits(nba.origins[q]):
+            m |= implied[x]
+        out.append(m)
+    return out
+
+
 def _covered_nba(nba: NBA, tgba: TGBA, settled: int) -> list[int] | None:
     """Per NBA state q, the settled states other than q whose language holds q's: a copy of
     the same TGBA state (equal languages), or one whose origin q's origin implies."""
     n = len(nba.names)
     if len(nba.origins) != n:
         return None
-    implied = tgba.implied
-    out = []
-    for q in range(n):
-        holds = nba.origins[q]
-        for x in bits(nba.origins[q]):
-            holds |= implied[x]
-        out.append(_mask(z for z in bits(settled) if z != q and nba.origins[z] & holds))
-    return out
+    holds = [o | i for o, i in zip(nba.origins, _origin_implied(nba, tgba), strict=True)]
+    return [mask_of(z for z in bits(settled) if z != q and nba.origins[z] & holds[q])
+            for q in range(n)]
 
 
 def _settled(
@@ -327,23 +361,14 @@ def _settled(
     that jump where the state appears and tracks it no further."""
     if parts is None or post_in is None:
         parts = components(nba.graph())
-        post_in = [
-            [(1 << t, g) for t, g in row if parts.of[t] == parts.of[q]]
-            for q, row in enumerate(nba.succ)
-        ]
-    det = [True] * len(parts.members)
+        post_in = _inside_posts(nba, parts)
+    det = _deterministic_sccs(parts, post_in, nba.alg)
     bottom = [True] * len(parts.members)
     for q, row in enumerate(nba.succ):
         c = parts.of[q]
         if any(parts.of[t] != c for t, _ in row):
             bottom[c] = False
-    for q, row in enumerate(post_in):
-        union = nba.alg.false
-        for _, g in row:
-            if union & g != nba.alg.false:
-                det[parts.of[q]] = False
-            union = union | g
-    return _mask(
+    return mask_of(
         q for q in range(len(nba.names))
         if det[parts.of[q]] and bottom[parts.of[q]] and parts.cyclic[parts.of[q]]
     )
@@ -372,58 +397,23 @@ def _breakpoints(
     accepting states q, either checked (then the pruned automaton accepts what q does) or
     not (then the plain ones at the run's later accepting states do, by the module's
     argument, which only needs those jumps)."""
-    alg, n = nba.alg, len(nba.names)
+    alg = nba.alg
     # An SCC in which the NBA is already deterministic needs no breakpoint: the jump goes to a
     # copy of the state (pair (q, COPY)) that follows the SCC's only run (as Seminator does).
-    det = [True] * len(parts.members)
-    for q, row in enumerate(post_in):
-        union = alg.false
-        for _, g in row:
-            if union & g != alg.false:
-                det[parts.of[q]] = False
-            union = union | g
-    low = (1 << n) - 1
-
-    def kept(states: int) -> int:
-        assert bigger is not None
-        return _mask(q for q in bits(states) if not bigger[q] & states)
+    det = _deterministic_sccs(parts, post_in, alg)
 
     def step(r: int, b: int, pruned: bool) -> list[tuple[tuple[int, int], Guard]]:
         if b == COPY:
             return [((r2, COPY), g) for r2, g in partition(_post_items(r, post_in), alg) if r2]
-        # R' on the low bits, the successors of the base on the high ones, in one split
-        base = 0 if b == r else b
-        items = _post_items(r, post_in) + _post_items(base, post_in, shift=n)
-        moves = []
-        for both, g in partition(items, alg):
-            r2 = kept(both & low) if pruned else both & low
-            if r2:
-                moves.append(((r2, ((both >> n) | (r2 & final)) & r2), g))
-        return list(merge(moves, alg).items())
+        return _breakpoint_step(r, b, post_in, final, alg, bigger if pruned else None)
 
     checked: dict[int, bool] = {}
 
     def prunes(q: int) -> bool:
-        """Whether q's pruned breakpoint automaton accepts all q accepts in its SCC."""
         if bigger is None or not any(bigger):
             return False
         if q not in checked:
-            local: Numbering[tuple[int, int]] = Numbering()
-            local((1 << q, 0))
-            rows: list[Moves] = []
-            while len(rows) < len(local.items) <= _CHECK_LIMIT:
-                r, b = local.items[len(rows)]
-                rows.append([(local(p), g) for p, g in step(r, b, True)])
-            inside = NBA(
-                atoms=nba.atoms,
-                names=nba.names,
-                initial=q,
-                succ=tuple(tuple((_bit_index(t), g) for t, g in row) for row in post_in),
-                accepting=nba.accepting,
-                alg=alg,
-            )
-            acc = {j for j, (r, b) in enumerate(local.items) if b == r and r}
-            checked[q] = len(rows) == len(local.items) and _nba_included(inside, rows, acc)
+            checked[q] = _pruned_complete(q, post_in, final, nba, bigger)
         return checked[q]
 
     pair: Numbering[tuple[int, int, bool]] = Numbering()
@@ -440,6 +430,45 @@ def _breakpoints(
         moves = [((r2, b2, pruned), g) for (r2, b2), g in step(r, b, pruned)]
         pair_rows.append([(pair(p), g) for p, g in _by_first_letter(moves, alg)])
     return pair, jumps, pair_rows
+
+
+def _breakpoint_step(
+    r: int, b: int, posts: Posts, final: int, alg: Booleans, bigger: list[int] | None = None
+) -> list[tuple[tuple[int, int], Guard]]:
+    """The moves of the breakpoint state (R, B) (module docstring, step 3), merged per
+    successor; with `bigger`, the runs inside a bigger member's language dropped from R'."""
+    n = len(posts)
+    low = (1 << n) - 1
+    # R' on the low bits, the successors of the base on the high ones, in one split
+    base = 0 if b == r else b
+    items = _post_items(r, posts) + _post_items(base, posts, shift=n)
+    moves = []
+    for both, g in partition(items, alg):
+        r2 = both & low
+        if bigger is not None:
+            r2 = mask_of(q for q in bits(r2) if not bigger[q] & r2)
+        if r2:
+            moves.append(((r2, ((both >> n) | (r2 & final)) & r2), g))
+    return list(merge(moves, alg).items())
+
+
+def _pruned_complete(q: int, post_in: Posts, final: int, nba: NBA, bigger: list[int]) -> bool:
+    """Whether the pruned breakpoint automaton from ({q}, {}) accepts every word q accepts
+    inside its SCC (`_nba_included`; no, where it has over _CHECK_LIMIT states)."""
+    local: Numbering[tuple[int, int]] = Numbering()
+    local((1 << q, 0))
+    rows: list[Moves] = []
+    while len(rows) < len(local.items) <= _CHECK_LIMIT:
+        r, b = local.items[len(rows)]
+        moves = _breakpoint_step(r, b, post_in, final, nba.alg, bigger)
+        rows.append([(local(p), g) for p, g in moves])
+    if len(rows) < len(local.items):
+        return False
+    inside = replace(
+        nba, initial=q, succ=tuple(tuple((_bit_index(t), g) for t, g in row) for row in post_in)
+    )
+    acc = {j for j, (r, b) in enumerate(local.items) if b == r and r}
+    return _nba_included(inside, rows, acc)
 
 
 _CHECK_LIMIT = 64  # states of a pruned breakpoint automaton built to check a jump target
@@ -615,13 +644,6 @@ def _subset_construction(
     return subsets, rows
 
 
-def _mask(states: Iterable[int]) -> int:
-    out = 0
-    for q in states:
-        out |= 1 << q
-    return out
-
-
 def _edges(rows: Sequence[Sequence[tuple[int, Guard]]], alg: Booleans) -> tuple[Edge, ...]:
     """Merged edges (one per state pair, sorted) of per-state moves."""
     guards = merge([((q, t), g) for q, row in enumerate(rows) for t, g in row], alg)
@@ -642,7 +664,7 @@ def semi_determinize_tgba(tgba: TGBA, text: str = "") -> LDBA:
     alg, n = tgba.alg, len(tgba.names)
     _, parts, good = tgba.accepting_components()
     post_all, post_in, post_mark = _marked_posts(tgba, parts, k)
-    in_good = _mask(s for s in range(n) if good[parts.of[s]])
+    in_good = mask_of(s for s in range(n) if good[parts.of[s]])
     built = _subset_construction(1 << tgba.initial, post_all, alg)
     assert built is not None  # no limit
     subsets, sub_rows = built
@@ -718,31 +740,19 @@ def breakpoint_dba(nba: NBA, tgba: TGBA, text: str = "", limit: int = 64) -> LDB
     followed), but complete only for some NBAs (and only DBA-recognisable languages): so
     completeness is checked, not assumed (`_nba_included`), and the candidate kept only then.
     """
-    alg, n = nba.alg, len(nba.names)
+    alg = nba.alg
     bigger = _bigger(nba, tgba)
-
-    def kept(states: int) -> int:
-        return _mask(q for q in bits(states) if not bigger[q] & states)
-
     post: Posts = [[(1 << t, g) for t, g in row] for row in nba.succ]
-    final = _mask(nba.accepting)
+    final = mask_of(nba.accepting)
     pair: Numbering[tuple[int, int]] = Numbering()
     pair((1 << nba.initial, 0))
     rows: list[Moves] = []
-    low = (1 << n) - 1
     while len(rows) < len(pair.items):
         if len(pair.items) > limit:
             return None
         r, b = pair.items[len(rows)]
-        base = 0 if b == r else b
-        items = _post_items(r, post) + _post_items(base, post, shift=n)
-        moves = []
-        for both, g in partition(items, alg):
-            r2 = kept(both & low)
-            if r2:
-                moves.append(((r2, ((both >> n) | (r2 & final)) & r2), g))
-        merged = merge(moves, alg)
-        rows.append([(pair(p), g) for p, g in _by_first_letter(list(merged.items()), alg)])
+        moves = _breakpoint_step(r, b, post, final, alg, bigger)
+        rows.append([(pair(p), g) for p, g in _by_first_letter(moves, alg)])
     accepting = {j for j, (r, b) in enumerate(pair.items) if b == r and r}
     if not _nba_included(nba, rows, accepting):
         return None
@@ -758,11 +768,7 @@ def _bigger(nba: NBA, tgba: TGBA) -> list[int]:
     n = len(nba.names)
     if len(nba.origins) != n:
         return [0] * n
-    implied = tgba.implied
-    origin_implied = [0] * n
-    for q in range(n):
-        for x in bits(nba.origins[q]):
-            origin_implied[q] |= implied[x]
+    origin_implied = _origin_implied(nba, tgba)
     # of two states of equal language, the one whose formula has more members (more of the
     # progress made is written in it), then the later one, is the bigger: pruning the one
     # that has made progress on an obligation keeps a run that never does

@@ -42,7 +42,7 @@ from __future__ import annotations
 
 import functools
 import itertools
-from collections.abc import Iterable, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 
 from ltl2rm.ast import Formula, to_spot
@@ -60,6 +60,7 @@ from ltl2rm.closure import (
     Closure,
     bits,
     closure_of,
+    mask_of,
     minimal,
 )
 from ltl2rm.graph import (
@@ -209,7 +210,7 @@ class TGBA:
         if c is None:
             return [0] * n
         return [
-            _mask_of(
+            mask_of(
                 s for s in range(n)
                 if s != q and self.masks[q] != -1 and self.masks[s] != -1
                 and c.clause_implies(self.masks[q], self.masks[s])
@@ -252,13 +253,6 @@ class NBA:
     def graph(self) -> list[list[int]]:
         """Successor lists, letters forgotten."""
         return [sorted({t for t, _ in row}) for row in self.succ]
-
-
-def _mask_of(states: Iterable[int]) -> int:
-    out = 0
-    for q in states:
-        out |= 1 << q
-    return out
 
 
 def _accepting_components(
