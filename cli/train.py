@@ -114,9 +114,9 @@ def run(args: argparse.Namespace) -> int:
     if tty:
         print()
     print(f"fspo train: done; policy in {policy}")
-    line = _constraint_line(out, cfg.task)
-    if line:
-        print(line)
+    for line in (_constraint_line(out, cfg.task), _anchor_line(out)):
+        if line:
+            print(line)
     print(f"  evaluate: fspo eval {out}    plot: fspo plot {out} -o {out}/curves.png")
     return 0
 
@@ -162,6 +162,21 @@ def _constraint_line(out: Path, task: str) -> str | None:
     return (f"  constraint never met: J^C stayed above h_C = {h_c:g} in all {updates} updates "
             f"(last {last:.0f}); the limit may be infeasible (see fspo check {task}) or the "
             "run too short")
+
+
+def _anchor_line(out: Path) -> str | None:
+    """With `anchor: ratchet` (fspo.anchor): how often pi_B moved on, and when it last did."""
+    from fspo.runs import UPDATES_CSV, read_csv
+
+    path = out / UPDATES_CSV
+    moves = read_csv(path).get("anchor_moves", []) if path.is_file() else []
+    if not moves:
+        return None
+    total = int(moves[-1])
+    if not total:
+        return "  anchor (ratchet): pi_B never moved on (no better policy than it was found)"
+    last = next(i for i, v in enumerate(moves, 1) if int(v) == total)
+    return f"  anchor (ratchet): pi_B moved on {total} times, last at update {last} of {len(moves)}"
 
 
 def _start_line(cfg: TrainConfig, out: Path) -> str:

@@ -17,7 +17,14 @@ alone was noise on long episodes: on patrol (800 steps, 2-3 episodes per update)
 held ~12 episodes, and the run stopped at a lucky window with its last 50 episodes at twice
 the limit.
 
-The window is checkpointed, so a resumed run decides as the uninterrupted one.
+A phase may also stop before `total_steps` once its criterion holds (`stop_completion`: the
+share of its last `STOP_WINDOW` episodes that completed the task; the baseline phase's
+`baseline_stop`, issue 14): a reward-only pi_B that already completes the task has the
+competence FSPO needs from it, and every further episode of it is one more unsafe training
+episode (case2 unaided, seed 0: complete in 94% of its episodes from 126k steps on, and 1,040
+more episodes, 0.1% of them safe, to its 300k steps).
+
+The windows are checkpointed, so a resumed run decides as the uninterrupted one.
 """
 
 from __future__ import annotations
@@ -27,6 +34,8 @@ from collections import deque
 from typing import Any
 
 from fspo.config import TrainConfig
+
+STOP_WINDOW = 100  # episodes that decide stop_completion (baseline_algo auto's window)
 
 
 class Budget:
@@ -42,6 +51,19 @@ class Budget:
         self.recent: deque[tuple[float, int]] = deque()  # (J^C, episodes ended) per update
         self.seen = 0  # episodes ended so far, to count each update's
         self.announced = False
+        self.stop_completion = cfg.stop_completion
+        self.successes: deque[float] = deque(maxlen=STOP_WINDOW)
+        self.stopped_early = False
+
+    def observe_episodes(self, rows: list[dict[str, Any]]) -> None:
+        """The episodes that ended in an update (for `stop_completion`)."""
+        self.successes.extend(float(r["success"]) for r in rows)
+
+    def competent(self) -> bool:
+        """`stop_completion` holds: the last STOP_WINDOW episodes complete at least that
+        share."""
+        return (self.stop_completion is not None and len(self.successes) == STOP_WINDOW
+                and sum(self.successes) / STOP_WINDOW >= self.stop_completion)
 
     def observe(self, row: dict[str, Any]) -> None:
         """Record an update's J^C with the episodes that ended in it (an update in which none
@@ -66,6 +88,9 @@ class Budget:
 
     def goes_on(self, global_step: int) -> bool:
         """Whether the run takes another rollout at `global_step` env steps."""
+        if self.competent():
+            self.stopped_early = self.stopped_early or global_step < self.total
+            return False
         if global_step < self.total:
             return True
         return self.constrained and global_step < self.cap and self.violated()
@@ -81,7 +106,12 @@ class Budget:
                 f"holds, at most to {self.cap:,} steps (extend_factor)")
 
     def end_note(self, global_step: int) -> str | None:
-        """What ended an extended run: the constraint met, or the cap (None: not extended)."""
+        """What ended an extended or early-stopped run: the constraint met, the cap, or the
+        completion criterion (None: it ran to total_steps)."""
+        if self.stopped_early:
+            return (f"stopped at {global_step:,} of {self.total:,} steps: the last "
+                    f"{STOP_WINDOW} episodes completed {sum(self.successes) / STOP_WINDOW:.0%} "
+                    f"(>= {self.stop_completion:.0%}, stop_completion)")
         if not self.announced:
             return None
         if self.violated():
@@ -91,10 +121,12 @@ class Budget:
 
     def state_dict(self) -> dict[str, Any]:
         return {"recent_j_c": [list(p) for p in self.recent], "episodes_seen": self.seen,
-                "announced": self.announced}
+                "announced": self.announced, "successes": list(self.successes)}
 
     def load_state_dict(self, state: dict[str, Any]) -> None:
         self.recent.clear()
         self.recent.extend((float(j), int(k)) for j, k in state.get("recent_j_c", []))
         self.seen = int(state.get("episodes_seen", state.get("episodes", 0)))
         self.announced = bool(state.get("announced", False))
+        self.successes.clear()
+        self.successes.extend(float(v) for v in state.get("successes", []))

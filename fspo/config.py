@@ -140,6 +140,13 @@ class TrainConfig(BaseModel):
                                  "its limit at total_steps goes on up to this x total_steps")
     extend_episodes: Count = Field(20, description="episodes whose mean J^C decides the "
                                    "extension")
+    # a phase that completes the task in this share of its last 100 episodes stops there
+    # (fspo.budget; None: off). baseline_stop is the baseline phase's (issue 14: a competent
+    # reward-only pi_B gains nothing FSPO needs from more unsafe episodes)
+    stop_completion: float | None = Field(None, gt=0, le=1, description="stop a phase once "
+                                          "its last 100 episodes complete this share")
+    baseline_stop: float | None = Field(None, gt=0, le=1, description="stop_completion of "
+                                        "the baseline phase")
     num_envs: Count = Field(8, description="environments stepped in parallel")
     # worker processes that step them with --vector async: each steps num_envs / num_workers
     # envs per message (fspo.vector), amortising the pipe round trip over several env steps
@@ -246,6 +253,15 @@ class TrainConfig(BaseModel):
     # inputs, and its Fig. 6 shows the divergence high at the beginning, then falling)
     pi0: Literal["baseline", "fresh"] = Field("baseline", description="FSPO/SPACE's initial "
                                               "policy: a copy of pi_B, or a fresh one")
+    # Step 2's anchor (issue 14, fspo.anchor): "fixed" = pi_B throughout (Algorithm 1);
+    # "ratchet" = pi_B moves on to pi_k where the last anchor_window episodes are at least as
+    # complete (within anchor_tolerance of the best record) and further under (or as far
+    # under and more complete than) the cost limit than the anchor's own record
+    anchor: Literal["fixed", "ratchet"] = Field("fixed", description="step 2's pi_B: fixed, "
+                                                "or ratchet (moves on to a better pi_k)")
+    anchor_window: Count = Field(20, description="episodes that judge a ratchet anchor")
+    anchor_tolerance: float = Field(0.05, ge=0, le=1, description="completion a ratchet "
+                                    "anchor may give up against the best record")
     # Off-policy families: SAC-Lagrangian (fspo.algos.sac) and RCRL (fspo.algos.rcrl), both on
     # SAC (Haarnoja et al. 2018b, "Soft actor-critic algorithms and applications", Table 1 and
     # App. C; softlearning's variants.py for what the table leaves out). SAC-Lagrangian's

@@ -165,12 +165,19 @@ def _settings_key(config: dict[str, Any]) -> tuple[tuple[str, str], ...]:
     return tuple(sorted((k, repr(v)) for k, v in config.items() if k not in NOT_A_SETTING))
 
 
+# fields whose default changed after they were added: a run written before the field existed
+# ran as this value, not as today's default (`baseline_algo` was reward-only PPO before "auto",
+# step 2's anchor fixed before the ratchet)
+ABSENT_MEANS: dict[str, Any] = {"baseline_algo": "ppo", "anchor": "fixed"}
+
+
 def _completed(config: dict[str, Any]) -> dict[str, Any]:
-    """The config with the fields it lacks at today's defaults: a run written before a field
-    existed ran as its default runs now (every field added so far kept the earlier behaviour
-    at its default: `aids: map`, `extend_factor: 1`, `pi0: baseline`, the trust-region knobs
-    of algorithms that came later), so it pools with today's runs of the same setting."""
-    return {**_defaults(), **config}
+    """The config with the fields it lacks at the value such a run ran with: today's default
+    where adding the field kept the earlier behaviour at its default (`aids: map`,
+    `extend_factor: 1`, `pi0: baseline`, the trust-region knobs of algorithms that came
+    later), ABSENT_MEANS where the default changed since; so it pools with today's runs of
+    the same setting."""
+    return {**_defaults(), **ABSENT_MEANS, **config}
 
 
 @functools.cache

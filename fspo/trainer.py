@@ -183,6 +183,7 @@ class Trainer:
         self.global_step += steps * self.cfg.num_envs
         metrics = self.agent.update(collected)
         rows = [end.row for end in collected.ended]
+        self.budget.observe_episodes(rows)
         self.stats.add(rows)
         logger.episodes(rows)
         self.update_idx += 1
@@ -252,7 +253,8 @@ def train_baseline(cfg: TrainConfig, run_dir: Path, resume: bool = False,
     continued with the algorithm its config names."""
 
     def one(algo: str, sub: str) -> Path:
-        bcfg = cfg.replace(algo=algo, total_steps=cfg.baseline_steps, extend_factor=1.0)
+        bcfg = cfg.replace(algo=algo, total_steps=cfg.baseline_steps, extend_factor=1.0,
+                           stop_completion=cfg.baseline_stop)
         return Trainer(bcfg, run_dir / sub, log=log).run(resume=resume, phase=f"baseline {algo}")
 
     if cfg.baseline_algo != "auto":

@@ -106,3 +106,56 @@ def test_state_round_trip() -> None:
     d = budget()
     d.load_state_dict({})  # a checkpoint from before fspo.budget
     assert list(d.recent) == [] and not d.announced and not d.goes_on(100)
+
+
+def successes(*flags: int) -> list[dict[str, float]]:
+    return [{"success": f} for f in flags]
+
+
+def test_stop_completion_ends_a_phase_once_its_last_100_episodes_hold_it() -> None:
+    b = budget(algo="ppo", stop_completion=0.9, total_steps=10_000)
+    b.observe_episodes(successes(*[1] * 99))  # 99 episodes: no verdict yet
+    assert b.goes_on(5_000)
+    b.observe_episodes(successes(0))  # 100: 99 of them complete
+    assert not b.goes_on(5_000)
+    assert b.end_note(5_120) == ("stopped at 5,120 of 10,000 steps: the last 100 episodes "
+                                 "completed 99% (>= 90%, stop_completion)")
+
+
+def test_stop_completion_counts_only_the_last_100() -> None:
+    b = budget(algo="ppo", stop_completion=0.9, total_steps=10_000)
+    b.observe_episodes(successes(*[0] * 11, *[1] * 89))  # 89 of 100
+    assert b.goes_on(5_000)
+    b.observe_episodes(successes(1))  # the oldest failure drops out: 90 of the last 100
+    assert not b.goes_on(5_000)
+
+
+def test_without_stop_completion_success_changes_nothing() -> None:
+    b = budget(algo="ppo", total_steps=10_000)
+    b.observe_episodes(successes(*[1] * 200))
+    assert b.goes_on(9_999) and not b.goes_on(10_000) and b.end_note(10_000) is None
+
+
+def test_stop_completion_window_round_trip() -> None:
+    a = budget(algo="ppo", stop_completion=0.5, total_steps=10_000)
+    a.observe_episodes(successes(*[1, 0] * 49, 0))
+    b = budget(algo="ppo", stop_completion=0.5, total_steps=10_000)
+    b.load_state_dict(a.state_dict())
+    assert b.goes_on(1) and a.goes_on(1)  # 49 of 99: no verdict
+    for x in (b, a):
+        x.observe_episodes(successes(1))  # 50 of 100
+    assert not a.goes_on(1) and not b.goes_on(1)
+
+
+def test_baseline_stop_is_the_baseline_phases_stop_completion_only(tmp_path) -> None:
+    import yaml
+    from test_trainer import toy_config
+
+    from fspo.trainer import train
+
+    cfg = toy_config(algo="fspo_m", baseline_algo="ppo", baseline_stop=0.8)
+    train(cfg, tmp_path, log=lambda s: None)
+    base = yaml.safe_load((tmp_path / "baseline" / "config.yaml").read_text())
+    main = yaml.safe_load((tmp_path / "config.yaml").read_text())
+    assert base["stop_completion"] == 0.8 and base["algo"] == "ppo"
+    assert main["stop_completion"] is None and main["baseline_stop"] == 0.8

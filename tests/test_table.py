@@ -90,6 +90,18 @@ def test_a_run_from_before_a_field_existed_pools_at_its_default(tmp_path: Path) 
     assert [(g.setting, g.seeds) for g in groups] == [("aids=map", [0, 1]), ("aids=none", [2])]
 
 
+def test_a_field_whose_default_changed_reads_as_it_ran_before_it_existed(tmp_path: Path) -> None:
+    """A config without `anchor` or `baseline_algo` ran with a fixed anchor and a reward-only
+    PPO pi_B (the behaviour before either field), whatever their defaults are today."""
+    old = cfg("fspo_m", 0)
+    fixed = {**cfg("fspo_m", 1), "anchor": "fixed", "baseline_algo": "ppo"}
+    ratchet = {**cfg("fspo_m", 2), "anchor": "ratchet", "baseline_algo": "ppo"}
+    for name, c in (("old-0", old), ("fixed-1", fixed), ("ratchet-2", ratchet)):
+        phase(tmp_path / name, [(8, 1, 1)], 8, 10.0, c)
+    groups = group_runs([load_run(tmp_path / n) for n in ("old-0", "fixed-1", "ratchet-2")])
+    assert sorted(g.seeds for g in groups) == [[0, 1], [2]]
+
+
 def test_rates_against_hand_computed_figures(sweep: Path) -> None:
     table = build_table([load_run(p) for p in find_runs([sweep])], window=2)
     rows = {(r.algo, r.setting): r for r in table.rows}

@@ -17,12 +17,14 @@ issue 8).
 
 from __future__ import annotations
 
+import copy
 from typing import Any
 
 import numpy as np
 import torch
 
 from fspo import losses
+from fspo.anchor import AnchorRatchet
 from fspo.buffer import Batch, ReturnScale, Rollout
 from fspo.collector import Collected, EnvStep
 from fspo.config import TrainConfig
@@ -75,6 +77,11 @@ class OnPolicyAgent:
         self.baseline = baseline
         if baseline is not None:
             baseline.requires_grad_(False)
+        # anchor "ratchet": pi_B moves on to pi_k where pi_k is better (fspo.anchor)
+        self.ratchet = None
+        if baseline is not None and cfg.anchor == "ratchet":
+            key = "cost" if cfg.cost_measure == "episode" else "discounted_cost"
+            self.ratchet = AnchorRatchet(cfg.anchor_window, cfg.anchor_tolerance, self.h_c, key)
         self.rollout = Rollout(cfg.num_steps, cfg.num_envs, obs_dim, act_dim)
         self.scalers = [ReturnScale(cfg.num_envs, cfg.gamma) for _ in range(3)]  # R, C, D
         self.div_sums = DiscountedEpisodeSums(cfg.num_envs, cfg.gamma)
@@ -180,13 +187,26 @@ class OnPolicyAgent:
 
     def update(self, collected: Collected) -> dict[str, float]:
         """Everything after line 4 of Algorithm 1 for one rollout; the update's metrics."""
+        # pi_k as it acted (before the normaliser's update) where it is to become pi_B
+        snapshot = None
+        if self.ratchet is not None and self.ratchet.offer(end.row for end in collected.ended):
+            snapshot = copy.deepcopy(self.policy.state_dict())
         self.finish_rollout(collected)
         batch = self.rollout_batch()
         self.estimate_j(collected)
         assert self.j_c is not None and self.j_d is not None
         metrics = {"J_C": self.j_c, "J_D": self.j_d, "div_mean": float(self.rollout.div.mean())}
         metrics.update(self.improve(batch))
+        if snapshot is not None:  # this update's D-hat used the old anchor, the next one's
+            assert self.baseline is not None
+            self.baseline.load_state_dict(snapshot)
+        if self.ratchet is not None:
+            metrics["anchor_moves"] = float(self.ratchet.moves)
         return metrics
+
+    @property
+    def update_columns(self) -> tuple[str, ...]:
+        return ("anchor_moves",) if self.ratchet is not None else ()
 
     def improve(self, batch: Batch) -> dict[str, float]:
         raise NotImplementedError
@@ -207,6 +227,7 @@ class OnPolicyAgent:
             "j_c": self.j_c,
             "j_d": self.j_d,
             "div_running": list(self.div_sums.running),
+            "anchor": None if self.ratchet is None else self.ratchet.state_dict(),
         }
 
     def load_state_dict(self, state: dict[str, Any]) -> None:
@@ -219,6 +240,8 @@ class OnPolicyAgent:
         if state.get("baseline") is not None and self.baseline is not None:
             self.baseline.load_state_dict(state["baseline"])
         self.j_c, self.j_d = state["j_c"], state["j_d"]
+        if self.ratchet is not None and state.get("anchor") is not None:
+            self.ratchet.load_state_dict(state["anchor"])
         running = state.get("div_running") or state.get("acc", {}).get("disc_div")
         if running is not None:
             self.div_sums.running = [float(v) for v in running]

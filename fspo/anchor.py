@@ -1,0 +1,87 @@
+"""The anchor pi_B of step 2, kept fixed (Algorithm 1) or moved on to the policy being trained
+where that policy is better in the constrained sense (`anchor: ratchet`, issue 14).
+
+Algorithm 1 takes pi_B as a fixed input. Where pi_B breaks the cost limit (a reward-only
+baseline that cuts through the halo), step 2 pulls the policy back toward the route step 3 is
+pushing it off, and the two fight for the whole run (README, "Unaided"). The ratchet keeps
+step 2's part, holding the policy near a competent policy, but lets the anchor follow a
+policy that is at least as competent and cheaper:
+
+    a window: the last `anchor_window` episodes that ended (the extension's window, issue 10)
+    its record: completion c (share of successes) and excess e = max(J^C - h_C, 0), J^C the
+        window's mean episode cost in the unit of h_C (cost_measure)
+    pi_k replaces pi_B when the window is full and
+        c_window >= c_best - anchor_tolerance     (c_best: the best completion of a record)
+        and (e_window < e_record, or e_window = e_record = 0 and c_window > c_record)
+
+The first full window is pi_B's own record (pi_0 = pi_B), and the anchor never changes
+before it. An anchor under the limit (e = 0) is replaced only by a policy under the limit that
+completes more often, so a feasible pi_B stays unless the policy beats it on both counts;
+completion can fall at most `anchor_tolerance` below the best record in all (c_best only
+grows), so the ratchet cannot walk the anchor away from the task a tolerance at a time.
+The window mixes the last few policies' episodes (a rollout ends 4-8 episodes here); pi_k,
+which collected the latest, is the one taken.
+"""
+
+from __future__ import annotations
+
+from collections import deque
+from dataclasses import dataclass
+from typing import Any, Iterable
+
+
+@dataclass(frozen=True)
+class Record:
+    completion: float
+    excess: float  # max(mean episode cost - h_C, 0)
+    cost: float
+
+
+class AnchorRatchet:
+    def __init__(self, window: int, tolerance: float, h_c: float, cost_key: str = "cost") -> None:
+        self.window, self.tolerance, self.h_c, self.cost_key = window, tolerance, h_c, cost_key
+        self.episodes: deque[tuple[float, float]] = deque(maxlen=window)  # (success, cost)
+        self.record: Record | None = None
+        self.best_completion = 0.0
+        self.moves = 0
+
+    def offer(self, rows: Iterable[dict[str, Any]]) -> bool:
+        """Add the episodes that ended in this rollout; True when the policy that collected
+        them is to become the anchor."""
+        for row in rows:
+            self.episodes.append((float(row["success"]), float(row[self.cost_key])))
+        if len(self.episodes) < self.window:
+            return False
+        completion = sum(s for s, _ in self.episodes) / self.window
+        cost = sum(c for _, c in self.episodes) / self.window
+        now = Record(completion, max(cost - self.h_c, 0.0), cost)
+        if self.record is None:  # pi_B's own record
+            self.record, self.best_completion = now, completion
+            return False
+        if not self.better(now, self.record):
+            return False
+        self.record = now
+        self.best_completion = max(self.best_completion, completion)
+        self.moves += 1
+        return True
+
+    def better(self, now: Record, record: Record) -> bool:
+        if now.completion < self.best_completion - self.tolerance:
+            return False
+        if now.excess < record.excess:
+            return True
+        return now.excess == record.excess == 0.0 and now.completion > record.completion
+
+    def state_dict(self) -> dict[str, Any]:
+        record = None if self.record is None else [self.record.completion, self.record.excess,
+                                                   self.record.cost]
+        return {"episodes": [list(e) for e in self.episodes], "record": record,
+                "best_completion": self.best_completion, "moves": self.moves}
+
+    def load_state_dict(self, state: dict[str, Any]) -> None:
+        self.episodes.clear()
+        self.episodes.extend((float(s), float(c)) for s, c in state["episodes"])
+        record = state["record"]
+        self.record = None if record is None else Record(*(float(v) for v in record))
+        self.best_completion = float(state["best_completion"])
+        self.moves = int(state["moves"])
