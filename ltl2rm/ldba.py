@@ -204,7 +204,9 @@ def ldba_of_nba(nba: NBA, text: str = "") -> LDBA:
             accepting_component=frozenset(range(n)),
             formula=text,
         )
-    return semi_determinize(nba, text)
+    ldba = semi_determinize(nba, text)
+    assert ldba is not None  # None only where a size limit is given
+    return ldba
 
 
 def semi_determinize(
