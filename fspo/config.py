@@ -141,12 +141,13 @@ class TrainConfig(BaseModel):
     extend_episodes: Count = Field(20, description="episodes whose mean J^C decides the "
                                    "extension")
     # a phase that completes the task in this share of its last 100 episodes stops there
-    # (fspo.budget; None: off). baseline_stop is the baseline phase's (issue 14: a competent
-    # reward-only pi_B gains nothing FSPO needs from more unsafe episodes)
+    # (fspo.budget; None: off). baseline_stop is the reward-only baseline's (issue 14: a
+    # competent reward-only pi_B gains nothing FSPO needs from more episodes, all unsafe;
+    # measured on case2 unaided: README, "Unaided"); a PPO-Lagrangian baseline trains on
     stop_completion: float | None = Field(None, gt=0, le=1, description="stop a phase once "
                                           "its last 100 episodes complete this share")
-    baseline_stop: float | None = Field(None, gt=0, le=1, description="stop_completion of "
-                                        "the baseline phase")
+    baseline_stop: float | None = Field(0.9, gt=0, le=1, description="stop_completion of a "
+                                        "reward-only ppo baseline (null: its full budget)")
     num_envs: Count = Field(8, description="environments stepped in parallel")
     # worker processes that step them with --vector async: each steps num_envs / num_workers
     # envs per message (fspo.vector), amortising the pipe round trip over several env steps
@@ -257,8 +258,8 @@ class TrainConfig(BaseModel):
     # "ratchet" = pi_B moves on to pi_k where the last anchor_window episodes are at least as
     # complete (within anchor_tolerance of the best record) and further under (or as far
     # under and more complete than) the cost limit than the anchor's own record
-    anchor: Literal["fixed", "ratchet"] = Field("fixed", description="step 2's pi_B: fixed, "
-                                                "or ratchet (moves on to a better pi_k)")
+    anchor: Literal["fixed", "ratchet"] = Field("ratchet", description="step 2's pi_B: "
+                                                "fixed, or ratchet (moves on to a better pi_k)")
     anchor_window: Count = Field(20, description="episodes that judge a ratchet anchor")
     anchor_tolerance: float = Field(0.05, ge=0, le=1, description="completion a ratchet "
                                     "anchor may give up against the best record")

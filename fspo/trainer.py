@@ -253,8 +253,11 @@ def train_baseline(cfg: TrainConfig, run_dir: Path, resume: bool = False,
     continued with the algorithm its config names."""
 
     def one(algo: str, sub: str) -> Path:
+        # baseline_stop ends the reward-only baseline once it is competent (its later episodes
+        # only make its route faster and no safer); PPO-Lagrangian's buy safety, so it trains on
+        stop = cfg.baseline_stop if algo == "ppo" else None
         bcfg = cfg.replace(algo=algo, total_steps=cfg.baseline_steps, extend_factor=1.0,
-                           stop_completion=cfg.baseline_stop)
+                           stop_completion=stop)
         return Trainer(bcfg, run_dir / sub, log=log).run(resume=resume, phase=f"baseline {algo}")
 
     if cfg.baseline_algo != "auto":

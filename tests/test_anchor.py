@@ -108,7 +108,8 @@ def test_a_move_makes_pi_b_the_policy_that_collected_the_rollout(tmp_path) -> No
 def test_a_fixed_anchor_has_no_ratchet_and_no_extra_column(tmp_path) -> None:
     base = Trainer(toy_config(algo="ppo"), tmp_path / "b", log=quiet)
     pi_b = base.agent.policy
-    tr = Trainer(toy_config(algo="fspo_m"), tmp_path / "run", baseline=copy.deepcopy(pi_b),
+    tr = Trainer(toy_config(algo="fspo_m", anchor="fixed"), tmp_path / "run",
+                 baseline=copy.deepcopy(pi_b),
                  init_policy=pi_b, log=quiet)
     assert tr.agent.ratchet is None and tr.agent.update_columns == ()
     kept = policy_state(tr.agent.baseline)

@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import math
 
+import pytest
+
 from fspo.budget import Budget
 from fspo.config import TrainConfig
 
@@ -147,15 +149,19 @@ def test_stop_completion_window_round_trip() -> None:
     assert not a.goes_on(1) and not b.goes_on(1)
 
 
-def test_baseline_stop_is_the_baseline_phases_stop_completion_only(tmp_path) -> None:
+@pytest.mark.parametrize("algo", ["ppo", "ppo_lag"])
+def test_baseline_stop_is_the_reward_only_baselines_stop_completion_only(tmp_path, algo) -> None:
+    """The reward-only baseline stops once competent; PPO-Lagrangian (whose later episodes buy
+    safety) and the main phase do not."""
     import yaml
     from test_trainer import toy_config
 
     from fspo.trainer import train
 
-    cfg = toy_config(algo="fspo_m", baseline_algo="ppo", baseline_stop=0.8)
+    cfg = toy_config(algo="fspo_m", baseline_algo=algo, baseline_stop=0.8)
     train(cfg, tmp_path, log=lambda s: None)
     base = yaml.safe_load((tmp_path / "baseline" / "config.yaml").read_text())
     main = yaml.safe_load((tmp_path / "config.yaml").read_text())
-    assert base["stop_completion"] == 0.8 and base["algo"] == "ppo"
+    assert base["algo"] == algo
+    assert base["stop_completion"] == (0.8 if algo == "ppo" else None)
     assert main["stop_completion"] is None and main["baseline_stop"] == 0.8
