@@ -33,13 +33,13 @@ TRAIN_SAFETY = 0.85  # safety over the final training window
 BUDGET_S = 15 * 60  # per task
 
 
-def generate(out: Path) -> int:
-    from fspo.arena.generate import generate_entry, suite
+def generate(out: Path, seed: int | None = None, split: str | None = None) -> int:
+    from fspo.arena.generate import SUITE_SEED, generate_entry, suite
 
     out.mkdir(parents=True, exist_ok=True)
     (out / "rejected").mkdir(exist_ok=True)
     manifest = []
-    for entry in suite():
+    for entry in suite(SUITE_SEED if seed is None else seed, split):
         t0 = time.perf_counter()
         g = generate_entry(entry)
         (out / f"{entry.name}.yaml").write_text(g.text)
@@ -174,13 +174,13 @@ def _num(v: float | None) -> str:
     return "-" if v is None else f"{v:.0f}"
 
 
-def _manifest() -> dict[str, dict]:
+def _manifest(folder: Path = SUITE_DIR) -> dict[str, dict]:
     return {Path(m["file"]).stem: m for m in
-            yaml.safe_load((SUITE_DIR / "manifest.yaml").read_text())}
+            yaml.safe_load((folder / "manifest.yaml").read_text())}
 
 
 def run(args: argparse.Namespace) -> int:
-    manifest = _manifest()
+    manifest = _manifest(args.suite)
     names = [n for n in manifest if (args.split in ("all", manifest[n]["split"]))]
     if args.tasks:
         names = [n for n in names if any(t in n for t in args.tasks)]
@@ -189,7 +189,7 @@ def run(args: argparse.Namespace) -> int:
     rows = []
     for name in names:
         stamp = time.strftime("%Y%m%d-%H%M%S")
-        row = train_one(SUITE_DIR / f"{name}.yaml", out / f"{name}-{stamp}", args.vector,
+        row = train_one(args.suite / f"{name}.yaml", out / f"{name}-{stamp}", args.vector,
                         args.budget, args.extra)
         rows.append(row)
         print(json.dumps(row), flush=True)
@@ -204,8 +204,15 @@ def main() -> int:
     sub = ap.add_subparsers(dest="command", required=True)
     gen = sub.add_parser("generate", help="(re)write bench/suite/ from the seeds")
     gen.add_argument("--out", type=Path, default=SUITE_DIR)
+    gen.add_argument("--seed", type=int, default=None, help="first seed of the draws (default "
+                     "the suite's, fspo.arena.generate.SUITE_SEED): another seed is a fresh draw")
+    gen.add_argument("--split", default=None, help="one split name for every task of the draw "
+                     "(default: tune / holdout alternately)")
     tr = sub.add_parser("run", help="train the default fspo train on the suite's tasks")
-    tr.add_argument("--split", choices=["tune", "holdout", "all"], default="holdout")
+    tr.add_argument("--suite", type=Path, default=SUITE_DIR, help="the suite's folder (its "
+                    "manifest.yaml), default bench/suite")
+    tr.add_argument("--split", default="holdout", help="tune, holdout, all, or a fresh "
+                    "draw's split name")
     tr.add_argument("--tasks", nargs="*", default=[], help="only tasks whose name has one of these")
     tr.add_argument("--limit", type=int, default=0, help="at most this many tasks (0: all)")
     tr.add_argument("--vector", choices=["auto", "async", "sync"], default="auto")
@@ -216,11 +223,14 @@ def main() -> int:
                     help="more `fspo train` arguments for every run (last on the line)")
     tb = sub.add_parser("table", help="write the table again from a run's suite.json")
     tb.add_argument("json", type=Path)
+    tb.add_argument("--suite", type=Path, default=SUITE_DIR, help="the suite's folder")
     args = ap.parse_args()
     if args.command == "table":
-        print(table(json.loads(args.json.read_text()), _manifest()))
+        print(table(json.loads(args.json.read_text()), _manifest(args.suite)))
         return 0
-    return generate(args.out) if args.command == "generate" else run(args)
+    if args.command == "generate":
+        return generate(args.out, args.seed, args.split)
+    return run(args)
 
 
 if __name__ == "__main__":

@@ -13,8 +13,11 @@ tasks: [tasks/case2.yaml]
 # every algorithm of fspo.config.ALGOS when the sweep starts (new ones join by themselves)
 algos: all
 seeds: [0, 1, 2]
-# Table I's protocol (bench/train.py): 1M env steps per run, FSPO's 300k-step reward-only PPO
-# baseline counted in them (its main phase gets 700k)
+# Table I's protocol (bench/train.py): 1M env steps per run, FSPO's reward-only PPO baseline
+# (at most 300k steps: it stops once 90% of its last 100 episodes complete, baseline_stop)
+# counted in them (its main phase gets 700k). Step 2's anchor is today's default, the ratchet
+# (fspo.anchor); `anchor: fixed` and `baseline_stop: null` under config: give Algorithm 1 as
+# printed and the full 300k baseline, as every run measured before the ratchet
 steps: 1000000
 count_baseline: true
 config:

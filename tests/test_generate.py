@@ -144,3 +144,12 @@ def test_a_draw_the_generator_rejected_is_infeasible() -> None:
     out = settle(task, "patrol")
     assert isinstance(out, Rejected) and out.proven, out
     assert safe_components_reach(load_task(out.task), ["a", "b"]) != {"a", "b"}
+
+
+def test_a_fresh_draw_is_named_apart_and_drawn_from_its_own_seeds() -> None:
+    default, fresh = suite(), suite(2000, "fresh")
+    assert [e.template for e in fresh] == [e.template for e in default]
+    assert [e.seed for e in fresh] == [2000 + i for i in range(len(default))]
+    assert all(e.name.startswith("fresh-") for e in fresh)
+    assert {e.split for e in default} == {"tune", "holdout"}
+    assert not {e.name for e in fresh} & {e.name for e in default}

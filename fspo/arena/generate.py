@@ -387,9 +387,11 @@ _PLAN: tuple[tuple[str, int | None], ...] = (
 SUITE_SEED = 1000
 
 
-def suite(seed: int = SUITE_SEED) -> tuple[SuiteEntry, ...]:
-    """The suite's plan: entry i is drawn from seed `seed + i`."""
-    return tuple(SuiteEntry(i, template, size, seed + i, "tune" if i % 2 == 0 else "holdout")
+def suite(seed: int = SUITE_SEED, split: str | None = None) -> tuple[SuiteEntry, ...]:
+    """The suite's plan: entry i is drawn from seed `seed + i`; split alternates tune /
+    holdout, or is `split` for every entry (a fresh draw under another seed, named apart)."""
+    return tuple(SuiteEntry(i, template, size, seed + i,
+                            split or ("tune" if i % 2 == 0 else "holdout"))
                  for i, (template, size) in enumerate(_PLAN))
 
 
