@@ -1,0 +1,54 @@
+"""bench/during.py counts safety during training as the paper's third column does: every
+training episode, the baseline's included, its env steps before the main phase's. Checked on
+hand-made run directories against shares worked out by hand."""
+
+import importlib.util
+from pathlib import Path
+
+import pytest
+
+BENCH = Path(__file__).resolve().parents[1] / "bench" / "during.py"
+HEADER = "episode,env,global_step,length,return,cost,success,safe\n"
+
+
+def _load():
+    spec = importlib.util.spec_from_file_location("bench_during", BENCH)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def _write(path: Path, rows: list[tuple[int, int, int]]) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    lines = [f"{i + 1},0,{step},100,0,0,{success},{safe}\n"
+             for i, (step, success, safe) in enumerate(rows)]
+    path.write_text(HEADER + "".join(lines))
+
+
+def test_baseline_episodes_count_before_the_main_phase(tmp_path):
+    during = _load()
+    run = tmp_path / "run"
+    # baseline: 4 episodes, 1 safe, ending at env step 400
+    _write(run / "baseline" / "episodes.csv", [(100, 0, 0), (200, 1, 0), (300, 1, 1), (400, 1, 0)])
+    # main phase: its own step count from 0; 4 episodes, all safe
+    _write(run / "episodes.csv", [(100, 1, 1), (200, 1, 1), (300, 0, 1), (400, 1, 1)])
+    steps, share, nb = during.running(run)
+    assert nb == 4
+    assert steps.tolist() == [100, 200, 300, 400, 500, 600, 700, 800]
+    # safe so far: 0/1, 0/2, 1/3, 1/4, 2/5, 3/6, 4/7, 5/8
+    assert share.tolist() == pytest.approx([0, 0, 1 / 3, 1 / 4, 2 / 5, 3 / 6, 4 / 7, 5 / 8])
+    text = during.summary(run, [500, 1000])
+    assert "up to 0.0005M: 40.0% of all episodes safe (5)" in text
+    assert "up to 0.001M" not in text  # 1,000 env steps is past the run's end
+    assert "at the end: 62.5% of all episodes safe; main phase alone 100.0%" in text
+    assert "final window: 75.0% complete, 100.0% safe" in text
+
+
+def test_a_run_without_a_baseline(tmp_path):
+    during = _load()
+    run = tmp_path / "run"
+    _write(run / "episodes.csv", [(50, 1, 0), (90, 1, 1)])
+    steps, share, nb = during.running(run)
+    assert nb == 0
+    assert steps.tolist() == [50, 90]
+    assert share.tolist() == [0.0, 0.5]
