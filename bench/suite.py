@@ -222,11 +222,13 @@ def main() -> int:
     tr.add_argument("--extra", nargs=argparse.REMAINDER, default=[],
                     help="more `fspo train` arguments for every run (last on the line)")
     tb = sub.add_parser("table", help="write the table again from a run's suite.json")
-    tb.add_argument("json", type=Path)
+    tb.add_argument("json", type=Path, nargs="+", help="suite.json files of `run` (several: "
+                    "one table of all their tasks, e.g. a suite run in two halves at once)")
     tb.add_argument("--suite", type=Path, default=SUITE_DIR, help="the suite's folder")
     args = ap.parse_args()
     if args.command == "table":
-        print(table(json.loads(args.json.read_text()), _manifest(args.suite)))
+        rows = [row for path in args.json for row in json.loads(path.read_text())]
+        print(table(sorted(rows, key=lambda r: r["task"]), _manifest(args.suite)))
         return 0
     if args.command == "generate":
         return generate(args.out, args.seed, args.split)
