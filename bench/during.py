@@ -65,6 +65,8 @@ def main() -> int:
     ap.add_argument("runs", nargs="+", type=Path)
     ap.add_argument("--marks", nargs="*", type=float, default=[1e6, 1.5e6, 2e6])
     ap.add_argument("-o", "--out", type=Path, default=None, help="PNG of the running shares")
+    ap.add_argument("--labels", nargs="*", default=None, help="one legend entry per run "
+                    "(default: the run directories' names)")
     args = ap.parse_args()
     runs = [r for r in args.runs if (r / "episodes.csv").exists()]
     if not runs:
@@ -79,9 +81,10 @@ def main() -> int:
         import matplotlib.pyplot as plt
 
         fig, ax = plt.subplots(figsize=(7, 4))
-        for run in runs:
+        labels = args.labels if args.labels else [run.name for run in runs]
+        for run, label in zip(runs, labels, strict=True):
             steps, share, nb = running(run)
-            line, = ax.plot(steps / 1e6, 100 * share, label=run.name)
+            line, = ax.plot(steps / 1e6, 100 * share, label=label)
             if nb:
                 ax.axvline(steps[nb - 1] / 1e6, color=line.get_color(), lw=0.8, ls=":")
         ax.axhline(100 * PAPER, color="k", ls="--", lw=1, label="paper's FSPO_M (86.53%)")
