@@ -33,9 +33,8 @@ from collections.abc import Iterable
 
 @dataclass(frozen=True)
 class Record:
-    completion: float
-    excess: float  # max(mean episode cost - h_C, 0)
-    cost: float
+    completion: float  # share of the window's episodes that completed the task
+    cost: float  # the window's mean episode cost, in the unit of h_C
 
 
 class AnchorRatchet:
@@ -55,7 +54,7 @@ class AnchorRatchet:
             return False
         completion = sum(s for s, _ in self.episodes) / self.window
         cost = sum(c for _, c in self.episodes) / self.window
-        now = Record(completion, max(cost - self.h_c, 0.0), cost)
+        now = Record(completion, cost)
         if self.record is None:  # pi_B's own record
             self.record, self.best_completion = now, completion
             return False
@@ -66,16 +65,20 @@ class AnchorRatchet:
         self.moves += 1
         return True
 
+    def excess(self, record: Record) -> float:
+        """How far the record's cost is over the limit (0 under it)."""
+        return max(record.cost - self.h_c, 0.0)
+
     def better(self, now: Record, record: Record) -> bool:
         if now.completion < self.best_completion - self.tolerance:
             return False
-        if now.excess < record.excess:
+        e_now, e_record = self.excess(now), self.excess(record)
+        if e_now < e_record:
             return True
-        return now.excess == record.excess == 0.0 and now.completion > record.completion
+        return e_now == e_record == 0.0 and now.completion > record.completion
 
     def state_dict(self) -> dict[str, Any]:
-        record = None if self.record is None else [self.record.completion, self.record.excess,
-                                                   self.record.cost]
+        record = None if self.record is None else [self.record.completion, self.record.cost]
         return {"episodes": [list(e) for e in self.episodes], "record": record,
                 "best_completion": self.best_completion, "moves": self.moves}
 
@@ -83,6 +86,7 @@ class AnchorRatchet:
         self.episodes.clear()
         self.episodes.extend((float(s), float(c)) for s, c in state["episodes"])
         record = state["record"]
-        self.record = None if record is None else Record(*(float(v) for v in record))
+        # [completion, cost]; checkpoints before this form held [completion, excess, cost]
+        self.record = None if record is None else Record(float(record[0]), float(record[-1]))
         self.best_completion = float(state["best_completion"])
         self.moves = int(state["moves"])

@@ -35,7 +35,7 @@ from typing import Any
 
 from fspo.config import TrainConfig
 
-STOP_WINDOW = 100  # episodes that decide stop_completion (baseline_algo auto's window)
+STOP_WINDOW = 100  # episodes that decide stop_completion (and baseline_algo auto, fspo.trainer)
 
 
 class Budget:

@@ -20,7 +20,7 @@ import torch
 import yaml
 
 from fspo.algos import make_agent
-from fspo.budget import Budget
+from fspo.budget import STOP_WINDOW, Budget
 from fspo.collector import Collector
 from fspo.config import TrainConfig, resolve_cost_limit, resolve_vector
 from fspo.envs import make_vector_env
@@ -240,7 +240,7 @@ def policy_from_state(st: dict[str, Any], source: str = "") -> Policy:
 # of its last AUTO_WINDOW episodes, else reward-only PPO is trained and is pi_B (fixed before
 # the suite measured it: a safe anchor when one that does the task exists, issue 9 / 14)
 AUTO_COMPLETES = 0.5
-AUTO_WINDOW = 100
+AUTO_WINDOW = STOP_WINDOW  # one window of 100 episodes judges a baseline, here and in stop
 
 
 def train_baseline(cfg: TrainConfig, run_dir: Path, resume: bool = False,

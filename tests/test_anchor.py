@@ -22,7 +22,7 @@ def test_the_first_full_window_is_the_anchors_own_record() -> None:
     assert not r.offer(episodes((1, 30), (1, 30), (1, 30)))  # 3 of 4: no verdict yet
     assert r.record is None
     assert not r.offer(episodes((1, 30)))  # full: pi_B's record, never a move
-    assert (r.record.completion, r.record.excess, r.record.cost) == (1.0, 20.0, 30.0)
+    assert (r.record.completion, r.excess(r.record), r.record.cost) == (1.0, 20.0, 30.0)
     assert r.moves == 0
 
 
@@ -30,13 +30,13 @@ def test_moves_on_cheaper_at_equal_completion_and_not_to_a_policy_that_gives_up(
     r = AnchorRatchet(window=4, tolerance=0.05, h_c=10.0)
     r.offer(episodes(*[(1, 30)] * 4))  # record: c 1, e 20
     assert r.offer(episodes(*[(1, 20)] * 4))  # e 10 < 20, c 1: moves
-    assert r.record.excess == 10.0
+    assert r.excess(r.record) == 10.0
     # safe and idle: e 0, but c 0 < 1 - 0.05
     assert not r.offer(episodes(*[(0, 0)] * 4))
     # a rolling window: (0,0) x 2 + (1,4) x 2 = c 0.5, cost 2: still below the completion bar
     assert not r.offer(episodes((1, 4), (1, 4)))
     assert r.offer(episodes((1, 4), (1, 4)))  # (1,4) x 4: c 1, e 0 < 10
-    assert (r.record.completion, r.record.excess, r.record.cost) == (1.0, 0.0, 4.0)
+    assert (r.record.completion, r.excess(r.record), r.record.cost) == (1.0, 0.0, 4.0)
     # under the limit at the same completion: no move (cheaper is not better under the limit)
     assert not r.offer(episodes(*[(1, 1)] * 4))
     assert r.moves == 2
@@ -56,13 +56,13 @@ def test_completion_cannot_walk_down_a_tolerance_at_a_time() -> None:
     assert r.offer(episodes(*[(1, 90)] * 19, (0, 90)))  # c 0.95 >= 1 - 0.05, e 90: moves
     # c 0.90: within 0.05 of the last record (0.95) but not of the best (1.0)
     assert not r.offer(episodes(*[(1, 50)] * 18, (0, 50), (0, 50)))
-    assert r.best_completion == 1.0 and r.record.excess == 90.0
+    assert r.best_completion == 1.0 and r.excess(r.record) == 90.0
 
 
 def test_the_cost_is_read_in_the_unit_of_h_c() -> None:
     r = AnchorRatchet(window=2, tolerance=0.0, h_c=10.0, cost_key="discounted_cost")
     r.offer(episodes((1, 40), (1, 40)))  # discounted 20: e 10
-    assert r.record.excess == 10.0
+    assert r.excess(r.record) == 10.0
     assert r.offer(episodes((1, 30), (1, 30)))  # discounted 15: e 5
 
 
@@ -74,6 +74,15 @@ def test_state_round_trip_gives_the_same_decisions() -> None:
     for batch in (episodes((1, 5)), episodes((1, 5), (1, 5)), episodes((0, 1))):
         assert a.offer(batch) == b.offer(batch)
         assert a.state_dict() == b.state_dict()
+
+def test_a_checkpoint_of_the_earlier_record_form_loads_as_the_same_record() -> None:
+    # before the record dropped its stored excess: [completion, excess, cost]
+    r = AnchorRatchet(window=2, tolerance=0.05, h_c=10.0)
+    r.load_state_dict({"episodes": [[1.0, 30.0], [1.0, 30.0]], "record": [1.0, 20.0, 30.0],
+                       "best_completion": 1.0, "moves": 0})
+    assert (r.record.completion, r.record.cost, r.excess(r.record)) == (1.0, 30.0, 20.0)
+    assert r.offer(episodes((1, 12), (1, 12)))  # cheaper at the same completion: moves on
+
 
 
 def policy_state(policy) -> dict[str, torch.Tensor]:

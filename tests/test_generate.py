@@ -153,3 +153,7 @@ def test_a_fresh_draw_is_named_apart_and_drawn_from_its_own_seeds() -> None:
     assert all(e.name.startswith("fresh-") for e in fresh)
     assert {e.split for e in default} == {"tune", "holdout"}
     assert not {e.name for e in fresh} & {e.name for e in default}
+    # the shipped draw (bench/suite-fresh, the README's fresh table) is what its seeds write
+    for entry in (fresh[1], fresh[17]):  # a sequence and a reach-avoid task
+        assert (SUITE.parent / "suite-fresh" / f"{entry.name}.yaml").read_text() \
+            == generate_entry(entry).text
