@@ -169,14 +169,20 @@ def _anchor_line(out: Path) -> str | None:
     from fspo.runs import UPDATES_CSV, read_csv
 
     path = out / UPDATES_CSV
-    moves = read_csv(path).get("anchor_moves", []) if path.is_file() else []
+    columns = read_csv(path) if path.is_file() else {}
+    moves = columns.get("anchor_moves", [])
     if not moves:
         return None
     total = int(moves[-1])
+    back = int(columns["rollbacks"][-1]) if columns.get("rollbacks") else 0
+    guard = (f"; pi_k rolled back to it {back} time{'s' * (back != 1)} after losing the task "
+             "(anchor_guard)") if back else ""
     if not total:
-        return "  anchor (ratchet): pi_B never moved on (no better policy than it was found)"
+        return ("  anchor (ratchet): pi_B never moved on (no better policy than it was found)"
+                + guard)
     last = next(i for i, v in enumerate(moves, 1) if int(v) == total)
-    return f"  anchor (ratchet): pi_B moved on {total} times, last at update {last} of {len(moves)}"
+    return (f"  anchor (ratchet): pi_B moved on {total} times, last at update {last} of "
+            f"{len(moves)}" + guard)
 
 
 def _start_line(cfg: TrainConfig, out: Path) -> str:

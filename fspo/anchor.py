@@ -21,6 +21,26 @@ completion can fall at most `anchor_tolerance` below the best record in all (c_b
 grows), so the ratchet cannot walk the anchor away from the task a tolerance at a time.
 The window mixes the last few policies' episodes (a rollout ends 4-8 episodes here); pi_k,
 which collected the latest, is the one taken.
+
+The guard (`anchor_guard` g, issue 9): the ratchet keeps the anchor competent, but nothing kept
+pi_k near it. Step 2's bound h_D is loose (nu fell to 0 in the first 20 updates of every
+reach_avoid run), and where the task's cheapest route is hard to find, the cheapest policy in
+reach is the one that gives the task up: step 3 walked reach_avoid from 100% to 0-50%
+completion in a few updates (seeds 0 and 2; the failed episodes cost 10-190 against the
+completed ones' 300-400, h_C 150). So when a full window completes less than the best record by
+more than g,
+
+    c_window < c_best - g
+
+pi_k has lost the task: it is rolled back to the anchor (the cheapest competent policy found),
+and the window restarts empty, so the next verdict is on the restored policy's own episodes.
+
+Measured, it is not the fix, and it is off by default (`anchor_guard: null`): at g = 0.2 the
+walk away from the task repeated after every rollback (reach_avoid seed 0: 5 rollbacks, final
+completion 63.1% -> 60.9%, eval 0% as before; seed 2: 44.4% -> 60.8%; fresh-15 of the fresh
+draw: eval complete / safe 0% / 100% -> 100% / 0%), and replayed on the finished case2 runs it
+would have fired in their first 6-15 updates, on dips those runs climb out of by themselves
+(README, issue 9).
 """
 
 from __future__ import annotations
@@ -38,12 +58,15 @@ class Record:
 
 
 class AnchorRatchet:
-    def __init__(self, window: int, tolerance: float, h_c: float, cost_key: str = "cost") -> None:
+    def __init__(self, window: int, tolerance: float, h_c: float, cost_key: str = "cost",
+                 guard: float | None = None) -> None:
         self.window, self.tolerance, self.h_c, self.cost_key = window, tolerance, h_c, cost_key
+        self.guard = guard
         self.episodes: deque[tuple[float, float]] = deque(maxlen=window)  # (success, cost)
         self.record: Record | None = None
         self.best_completion = 0.0
         self.moves = 0
+        self.rollbacks = 0
 
     def offer(self, rows: Iterable[dict[str, Any]]) -> bool:
         """Add the episodes that ended in this rollout; True when the policy that collected
@@ -65,6 +88,19 @@ class AnchorRatchet:
         self.moves += 1
         return True
 
+    def lost(self) -> bool:
+        """The guard (module docstring): the full window completes less than the best record
+        by more than `guard` (never before pi_B's own record, never without a guard)."""
+        if self.guard is None or self.record is None or len(self.episodes) < self.window:
+            return False
+        completion = sum(s for s, _ in self.episodes) / self.window
+        return completion < self.best_completion - self.guard
+
+    def roll_back(self) -> None:
+        """pi_k has been set back to the anchor: count it and judge afresh."""
+        self.episodes.clear()
+        self.rollbacks += 1
+
     def excess(self, record: Record) -> float:
         """How far the record's cost is over the limit (0 under it)."""
         return max(record.cost - self.h_c, 0.0)
@@ -80,7 +116,8 @@ class AnchorRatchet:
     def state_dict(self) -> dict[str, Any]:
         record = None if self.record is None else [self.record.completion, self.record.cost]
         return {"episodes": [list(e) for e in self.episodes], "record": record,
-                "best_completion": self.best_completion, "moves": self.moves}
+                "best_completion": self.best_completion, "moves": self.moves,
+                "rollbacks": self.rollbacks}
 
     def load_state_dict(self, state: dict[str, Any]) -> None:
         self.episodes.clear()
@@ -90,3 +127,4 @@ class AnchorRatchet:
         self.record = None if record is None else Record(float(record[0]), float(record[-1]))
         self.best_completion = float(state["best_completion"])
         self.moves = int(state["moves"])
+        self.rollbacks = int(state.get("rollbacks", 0))  # 0 in checkpoints before the guard

@@ -263,6 +263,14 @@ class TrainConfig(BaseModel):
     anchor_window: Count = Field(20, description="episodes that judge a ratchet anchor")
     anchor_tolerance: float = Field(0.05, ge=0, le=1, description="completion a ratchet "
                                     "anchor may give up against the best record")
+    # the ratchet's guard (fspo.anchor, issue 9): pi_k whose last anchor_window episodes
+    # complete less than the best record by more than this is rolled back to the anchor. Off
+    # by default: measured at 0.2 on reach_avoid it did not keep the task (seeds 0 / 2 final
+    # completion 63.1 -> 60.9%, 44.4 -> 60.8%: the walk away repeated after each rollback),
+    # and it would fire on case2's early dips, which that task's runs climb out of (README)
+    anchor_guard: float | None = Field(None, ge=0, le=1, description="roll pi_k back to the "
+                                       "ratchet anchor when its completion falls this far "
+                                       "below the best record (null: never)")
     # Off-policy families: SAC-Lagrangian (fspo.algos.sac) and RCRL (fspo.algos.rcrl), both on
     # SAC (Haarnoja et al. 2018b, "Soft actor-critic algorithms and applications", Table 1 and
     # App. C; softlearning's variants.py for what the table leaves out). SAC-Lagrangian's

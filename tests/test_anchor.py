@@ -85,6 +85,49 @@ def test_a_checkpoint_of_the_earlier_record_form_loads_as_the_same_record() -> N
 
 
 
+def test_the_guard_fires_only_on_a_full_window_below_the_best_record_by_more_than_g() -> None:
+    r = AnchorRatchet(window=4, tolerance=0.05, h_c=0.0, guard=0.25)  # excess = cost
+    assert not r.offer(episodes(*[(0, 40)] * 3))
+    assert not r.lost()  # no record yet (3 of 4): never
+    r.offer(episodes((1, 40)))  # the first full window, c 0.25, e 40: pi_B's record
+    assert not r.lost()  # its own record: c 0.25 is the best
+    r.offer(episodes(*[(1, 50)] * 4))  # c 1.0 but dearer: no move, the best stays 0.25
+    assert r.best_completion == 0.25 and not r.lost()
+    assert r.offer(episodes(*[(1, 20)] * 4))  # cheaper, c 1.0: moves, the best is 1.0
+    r.offer(episodes((0, 5)))  # (1,20) x 3 + (0,5): c 0.75 = 1.0 - 0.25, not below
+    assert not r.lost()
+    r.offer(episodes((0, 5)))  # c 0.5 < 0.75
+    assert r.lost()
+    r.roll_back()  # the window restarts empty: no verdict until it is full again
+    assert r.rollbacks == 1 and not r.lost()
+    r.offer(episodes(*[(0, 5)] * 3))
+    assert not r.lost()
+    r.offer(episodes((0, 5)))  # c 0 over 4 episodes of the restored policy
+    assert r.lost()
+
+
+def test_without_a_guard_the_task_may_be_lost() -> None:
+    r = AnchorRatchet(window=2, tolerance=0.05, h_c=10.0)
+    r.offer(episodes((1, 30), (1, 30)))
+    r.offer(episodes((0, 0), (0, 0)))  # c 0 against a best of 1
+    assert not r.lost()
+    r.guard = 0.5  # the same window with a guard
+    assert r.lost()
+
+
+def test_rollbacks_round_trip_and_default_to_zero_in_older_checkpoints() -> None:
+    a = AnchorRatchet(window=2, tolerance=0.05, h_c=10.0, guard=0.2)
+    a.offer(episodes((1, 30), (1, 30)))
+    a.offer(episodes((0, 1), (0, 1)))
+    a.roll_back()
+    b = AnchorRatchet(window=2, tolerance=0.05, h_c=10.0, guard=0.2)
+    b.load_state_dict(copy.deepcopy(a.state_dict()))
+    assert b.rollbacks == 1 and b.state_dict() == a.state_dict()
+    old = {k: v for k, v in a.state_dict().items() if k != "rollbacks"}
+    b.load_state_dict(old)
+    assert b.rollbacks == 0
+
+
 def policy_state(policy) -> dict[str, torch.Tensor]:
     return {k: v.clone() for k, v in policy.state_dict().items()}
 
@@ -140,3 +183,33 @@ def test_resumed_ratchet_run_equals_uninterrupted(tmp_path, monkeypatch) -> None
     a, b = load_checkpoint(full), load_checkpoint(resumed)
     assert a["anchor"] == b["anchor"] and a["anchor"]["moves"] > 0
     assert all(torch.equal(a["baseline"][k], b["baseline"][k]) for k in a["baseline"])
+
+
+def test_a_lost_task_sets_pi_back_to_the_anchor_with_a_fresh_optimiser(tmp_path) -> None:
+    base = Trainer(toy_config(algo="ppo", total_steps=128), tmp_path / "b", log=quiet)
+    pi_b = base.agent.policy
+    anchor = policy_state(pi_b)
+    off = Trainer(toy_config(algo="fspo_m", anchor="ratchet"), tmp_path / "off", log=quiet,
+                  baseline=copy.deepcopy(pi_b))
+    assert off.agent.update_columns == ("anchor_moves",)  # no guard: the columns as before
+    off.envs.close()
+    tr = Trainer(toy_config(algo="fspo_m", anchor="ratchet", anchor_guard=0.2), tmp_path / "run",
+                 baseline=copy.deepcopy(pi_b), init_policy=copy.deepcopy(pi_b), log=quiet)
+    agent = tr.agent
+    collect_and_update(tr)  # pi moves away from pi_B; Adam has moments
+    assert not all(torch.equal(anchor[k], v) for k, v in agent.policy.state_dict().items())
+    assert agent.actor_opt.state
+    agent.ratchet.offer = lambda rows: (list(rows), False)[1]
+    agent.ratchet.lost = lambda: True
+    collected = tr.collector.collect(agent, agent.rollout_steps, tr.global_step)
+    metrics = agent.update(collected)
+    assert all(torch.equal(anchor[k], v) for k, v in agent.policy.state_dict().items())
+    assert not agent.actor_opt.state  # fresh: no moments from the updates that walked away
+    assert metrics["rollbacks"] == 1.0 and agent.update_columns == ("anchor_moves", "rollbacks")
+    # a move in the same update wins: pi_k becomes pi_B, nothing is rolled back
+    agent.ratchet.offer = lambda rows: (list(rows), True)[1]
+    collected = tr.collector.collect(agent, agent.rollout_steps, tr.global_step)
+    metrics = agent.update(collected)
+    assert metrics["rollbacks"] == 1.0
+    tr.envs.close()
+    base.envs.close()

@@ -81,7 +81,8 @@ class OnPolicyAgent:
         self.ratchet = None
         if baseline is not None and cfg.anchor == "ratchet":
             key = "cost" if cfg.cost_measure == "episode" else "discounted_cost"
-            self.ratchet = AnchorRatchet(cfg.anchor_window, cfg.anchor_tolerance, self.h_c, key)
+            self.ratchet = AnchorRatchet(cfg.anchor_window, cfg.anchor_tolerance, self.h_c, key,
+                                         cfg.anchor_guard)
         self.rollout = Rollout(cfg.num_steps, cfg.num_envs, obs_dim, act_dim)
         self.scalers = [ReturnScale(cfg.num_envs, cfg.gamma) for _ in range(3)]  # R, C, D
         self.div_sums = DiscountedEpisodeSums(cfg.num_envs, cfg.gamma)
@@ -200,13 +201,31 @@ class OnPolicyAgent:
         if snapshot is not None:  # this update's D-hat used the old anchor, the next one's
             assert self.baseline is not None
             self.baseline.load_state_dict(snapshot)
+        elif self.ratchet is not None and self.ratchet.lost():
+            self.roll_back()
         if self.ratchet is not None:
             metrics["anchor_moves"] = float(self.ratchet.moves)
+            if self.ratchet.guard is not None:
+                metrics["rollbacks"] = float(self.ratchet.rollbacks)
         return metrics
+
+    def roll_back(self) -> None:
+        """The ratchet's guard (fspo.anchor): pi_k, which has lost the task, becomes the anchor
+        again (weights and normaliser), with a fresh optimiser (Adam's moments belong to the
+        updates that walked away)."""
+        assert self.baseline is not None and self.ratchet is not None
+        self.policy.load_state_dict(self.baseline.state_dict())
+        self.actor_opt = torch.optim.Adam(self.policy.actor.parameters(), lr=self.cfg.lr,
+                                          eps=1e-5)
+        self.ratchet.roll_back()
 
     @property
     def update_columns(self) -> tuple[str, ...]:
-        return ("anchor_moves",) if self.ratchet is not None else ()
+        # "rollbacks" only with a guard: the columns of a default run are as they were, so
+        # a run begun before the guard existed resumes with the header it has
+        if self.ratchet is None:
+            return ()
+        return ("anchor_moves",) + (("rollbacks",) if self.ratchet.guard is not None else ())
 
     def improve(self, batch: Batch) -> dict[str, float]:
         raise NotImplementedError
