@@ -34,13 +34,17 @@ more than g,
 
 pi_k has lost the task: it is rolled back to the anchor (the cheapest competent policy found),
 and the window restarts empty, so the next verdict is on the restored policy's own episodes.
+A rollback also shrinks step 3's trust region, as a line search shrinks a step that failed:
+the KL bound of the cost projection becomes `trust` x proj_target_kl, trust multiplied by
+`anchor_guard_shrink` at each rollback and divided by it (up to 1) at each move of the anchor.
 
 Measured, it is not the fix, and it is off by default (`anchor_guard: null`): at g = 0.2 the
-walk away from the task repeated after every rollback (reach_avoid seed 0: 5 rollbacks, final
-completion 63.1% -> 60.9%, eval 0% as before; seed 2: 44.4% -> 60.8%; fresh-15 of the fresh
-draw: eval complete / safe 0% / 100% -> 100% / 0%), and replayed on the finished case2 runs it
-would have fired in their first 6-15 updates, on dips those runs climb out of by themselves
-(README, issue 9).
+walk away from the task repeated after every rollback, with step 3's bound shrunk or not
+(reach_avoid final completion, seed 0: 63.1% unguarded, 60.9% rollback only, 66.2% with the
+shrink, eval 0% throughout; seed 2: 44.4%, 60.8%, 51.7%; fresh-15 of the fresh draw: eval
+complete / safe 0% / 100% -> 100% / 0%), and replayed on the finished case2 runs it would have
+fired in their first 6-15 updates, on dips those runs climb out of by themselves (README,
+issue 9).
 """
 
 from __future__ import annotations
@@ -59,9 +63,10 @@ class Record:
 
 class AnchorRatchet:
     def __init__(self, window: int, tolerance: float, h_c: float, cost_key: str = "cost",
-                 guard: float | None = None) -> None:
+                 guard: float | None = None, shrink: float = 1.0) -> None:
         self.window, self.tolerance, self.h_c, self.cost_key = window, tolerance, h_c, cost_key
-        self.guard = guard
+        self.guard, self.shrink = guard, shrink
+        self.trust = 1.0  # the share of proj_target_kl that step 3 may move (module docstring)
         self.episodes: deque[tuple[float, float]] = deque(maxlen=window)  # (success, cost)
         self.record: Record | None = None
         self.best_completion = 0.0
@@ -86,6 +91,7 @@ class AnchorRatchet:
         self.record = now
         self.best_completion = max(self.best_completion, completion)
         self.moves += 1
+        self.trust = min(1.0, self.trust / self.shrink)  # a step that paid: trust grows back
         return True
 
     def lost(self) -> bool:
@@ -100,6 +106,7 @@ class AnchorRatchet:
         """pi_k has been set back to the anchor: count it and judge afresh."""
         self.episodes.clear()
         self.rollbacks += 1
+        self.trust *= self.shrink  # the steps that walked off were too long
 
     def excess(self, record: Record) -> float:
         """How far the record's cost is over the limit (0 under it)."""
@@ -117,7 +124,7 @@ class AnchorRatchet:
         record = None if self.record is None else [self.record.completion, self.record.cost]
         return {"episodes": [list(e) for e in self.episodes], "record": record,
                 "best_completion": self.best_completion, "moves": self.moves,
-                "rollbacks": self.rollbacks}
+                "rollbacks": self.rollbacks, "trust": self.trust}
 
     def load_state_dict(self, state: dict[str, Any]) -> None:
         self.episodes.clear()
@@ -128,3 +135,4 @@ class AnchorRatchet:
         self.best_completion = float(state["best_completion"])
         self.moves = int(state["moves"])
         self.rollbacks = int(state.get("rollbacks", 0))  # 0 in checkpoints before the guard
+        self.trust = float(state.get("trust", 1.0))

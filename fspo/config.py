@@ -271,6 +271,10 @@ class TrainConfig(BaseModel):
     anchor_guard: float | None = Field(None, ge=0, le=1, description="roll pi_k back to the "
                                        "ratchet anchor when its completion falls this far "
                                        "below the best record (null: never)")
+    anchor_guard_shrink: float = Field(0.5, gt=0, le=1, description="step 3's KL bound is "
+                                       "multiplied by this at each rollback of the guard and "
+                                       "divided by it (up to proj_target_kl) at each anchor "
+                                       "move")
     # Off-policy families: SAC-Lagrangian (fspo.algos.sac) and RCRL (fspo.algos.rcrl), both on
     # SAC (Haarnoja et al. 2018b, "Soft actor-critic algorithms and applications", Table 1 and
     # App. C; softlearning's variants.py for what the table leaves out). SAC-Lagrangian's

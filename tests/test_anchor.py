@@ -106,6 +106,19 @@ def test_the_guard_fires_only_on_a_full_window_below_the_best_record_by_more_tha
     assert r.lost()
 
 
+def test_rollbacks_shrink_the_trust_region_and_moves_grow_it_back_to_one() -> None:
+    r = AnchorRatchet(window=2, tolerance=0.05, h_c=0.0, guard=0.2, shrink=0.5)
+    r.offer(episodes((1, 40), (1, 40)))  # pi_B's record
+    r.roll_back()
+    r.roll_back()
+    assert r.trust == 0.25
+    assert r.offer(episodes((1, 30), (1, 30)))  # a move: trust doubles
+    assert r.trust == 0.5
+    assert r.offer(episodes((1, 20), (1, 20)))
+    assert r.offer(episodes((1, 10), (1, 10)))  # and stops at 1
+    assert r.trust == 1.0
+
+
 def test_without_a_guard_the_task_may_be_lost() -> None:
     r = AnchorRatchet(window=2, tolerance=0.05, h_c=10.0)
     r.offer(episodes((1, 30), (1, 30)))
@@ -116,16 +129,16 @@ def test_without_a_guard_the_task_may_be_lost() -> None:
 
 
 def test_rollbacks_round_trip_and_default_to_zero_in_older_checkpoints() -> None:
-    a = AnchorRatchet(window=2, tolerance=0.05, h_c=10.0, guard=0.2)
+    a = AnchorRatchet(window=2, tolerance=0.05, h_c=10.0, guard=0.2, shrink=0.5)
     a.offer(episodes((1, 30), (1, 30)))
     a.offer(episodes((0, 1), (0, 1)))
     a.roll_back()
-    b = AnchorRatchet(window=2, tolerance=0.05, h_c=10.0, guard=0.2)
+    b = AnchorRatchet(window=2, tolerance=0.05, h_c=10.0, guard=0.2, shrink=0.5)
     b.load_state_dict(copy.deepcopy(a.state_dict()))
-    assert b.rollbacks == 1 and b.state_dict() == a.state_dict()
-    old = {k: v for k, v in a.state_dict().items() if k != "rollbacks"}
+    assert b.rollbacks == 1 and b.trust == 0.5 and b.state_dict() == a.state_dict()
+    old = {k: v for k, v in a.state_dict().items() if k not in ("rollbacks", "trust")}
     b.load_state_dict(old)
-    assert b.rollbacks == 0
+    assert b.rollbacks == 0 and b.trust == 1.0
 
 
 def policy_state(policy) -> dict[str, torch.Tensor]:
@@ -205,7 +218,10 @@ def test_a_lost_task_sets_pi_back_to_the_anchor_with_a_fresh_optimiser(tmp_path)
     metrics = agent.update(collected)
     assert all(torch.equal(anchor[k], v) for k, v in agent.policy.state_dict().items())
     assert not agent.actor_opt.state  # fresh: no moments from the updates that walked away
-    assert metrics["rollbacks"] == 1.0 and agent.update_columns == ("anchor_moves", "rollbacks")
+    assert metrics["rollbacks"] == 1.0
+    assert agent.update_columns == ("anchor_moves", "rollbacks", "trust")
+    # step 3's trust region halved (anchor_guard_shrink 0.5): its KL bound with it
+    assert metrics["trust"] == 0.5 and agent.cost_step_kl() == 0.5 * tr.cfg.proj_target_kl
     # a move in the same update wins: pi_k becomes pi_B, nothing is rolled back
     agent.ratchet.offer = lambda rows: (list(rows), True)[1]
     collected = tr.collector.collect(agent, agent.rollout_steps, tr.global_step)

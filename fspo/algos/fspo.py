@@ -77,7 +77,7 @@ def fspo_update(agent: FSPOAgent, batch: Batch) -> dict[str, float]:
         s_c = agent.scalers[1].scale
         c_hat = cost_surrogate(batch, agent.j_c / s_c, cfg.eta / s_c, agent.h_c / s_c, cfg.gamma)
         metrics["proj_c_kl"], metrics["C_hat"] = project(
-            actor, batch, c_hat, agent.mu.value, cfg)
+            actor, batch, c_hat, agent.mu.value, cfg, agent.cost_step_kl())
         agent.mu.update(relative_violation(agent.j_c, agent.h_c, cfg.violation_clip), 0.0)  # 9
     return metrics
 

@@ -82,7 +82,7 @@ class OnPolicyAgent:
         if baseline is not None and cfg.anchor == "ratchet":
             key = "cost" if cfg.cost_measure == "episode" else "discounted_cost"
             self.ratchet = AnchorRatchet(cfg.anchor_window, cfg.anchor_tolerance, self.h_c, key,
-                                         cfg.anchor_guard)
+                                         cfg.anchor_guard, cfg.anchor_guard_shrink)
         self.rollout = Rollout(cfg.num_steps, cfg.num_envs, obs_dim, act_dim)
         self.scalers = [ReturnScale(cfg.num_envs, cfg.gamma) for _ in range(3)]  # R, C, D
         self.div_sums = DiscountedEpisodeSums(cfg.num_envs, cfg.gamma)
@@ -207,6 +207,7 @@ class OnPolicyAgent:
             metrics["anchor_moves"] = float(self.ratchet.moves)
             if self.ratchet.guard is not None:
                 metrics["rollbacks"] = float(self.ratchet.rollbacks)
+                metrics["trust"] = self.ratchet.trust
         return metrics
 
     def roll_back(self) -> None:
@@ -219,13 +220,19 @@ class OnPolicyAgent:
                                           eps=1e-5)
         self.ratchet.roll_back()
 
+    def cost_step_kl(self) -> float:
+        """Step 3's KL bound: proj_target_kl, shrunk by the guard's rollbacks (fspo.anchor)."""
+        trust = self.ratchet.trust if self.ratchet is not None else 1.0
+        return self.cfg.proj_target_kl * trust
+
     @property
     def update_columns(self) -> tuple[str, ...]:
         # "rollbacks" only with a guard: the columns of a default run are as they were, so
         # a run begun before the guard existed resumes with the header it has
         if self.ratchet is None:
             return ()
-        return ("anchor_moves",) + (("rollbacks",) if self.ratchet.guard is not None else ())
+        return ("anchor_moves",) + (("rollbacks", "trust") if self.ratchet.guard is not None
+                                    else ())
 
     def improve(self, batch: Batch) -> dict[str, float]:
         raise NotImplementedError

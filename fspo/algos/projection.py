@@ -23,13 +23,13 @@ Surrogate = Callable[[torch.Tensor, torch.Tensor], torch.Tensor]
 
 
 def project(actor: GaussianActor, batch: Batch, surrogate: Surrogate, multiplier: float,
-            cfg: TrainConfig) -> tuple[float, float]:
+            cfg: TrainConfig, target_kl: float | None = None) -> tuple[float, float]:
     """At most cfg.proj_iters Adam steps; stops once KL(anchor || pi_theta) exceeds
-    proj_target_kl (stay in the anchor's neighbourhood), and at once when the anchor already
-    meets the constraint under the hinge (the projection of a feasible point is the point
-    itself) or when the multiplier is 0 (the objective is then KL(anchor, pi_theta) alone,
-    minimised by the anchor). Returns (KL to the anchor, surrogate at the last evaluated
-    policy).
+    `target_kl` (default proj_target_kl: stay in the anchor's neighbourhood), and at once when
+    the anchor already meets the constraint under the hinge (the projection of a feasible point
+    is the point itself) or when the multiplier is 0 (the objective is then KL(anchor,
+    pi_theta) alone, minimised by the anchor). Returns (KL to the anchor, surrogate at the last
+    evaluated policy).
 
     Each projection is its own optimisation problem, so its optimiser starts fresh: Adam's
     moments kept from the previous update stepped even where this problem's gradient was zero
@@ -37,6 +37,7 @@ def project(actor: GaussianActor, batch: Batch, surrogate: Surrogate, multiplier
     rounding noise alone (KL's at the anchor, about 1e-8) still moved the policy by a full
     step: that is why a zero multiplier returns the anchor without stepping.
     """
+    target_kl = cfg.proj_target_kl if target_kl is None else target_kl
     optimizer = torch.optim.Adam(actor.parameters(), lr=cfg.proj_lr)
     with torch.no_grad():
         anchor_mean, anchor_log_std = actor(batch.obs)
@@ -47,7 +48,7 @@ def project(actor: GaussianActor, batch: Batch, surrogate: Surrogate, multiplier
         kl_anchor = gaussian_kl(anchor_mean, anchor_log_std, mean, log_std)
         loss = losses.projection_loss(kl_anchor, multiplier, surr, cfg.projection_hinge)
         kl_anchor_value, surrogate_value = float(kl_anchor.mean().detach()), float(surr.detach())
-        if cfg.proj_target_kl and kl_anchor_value > cfg.proj_target_kl:
+        if target_kl and kl_anchor_value > target_kl:
             break
         if it == 0 and (multiplier == 0.0 or (cfg.projection_hinge and surrogate_value <= 0.0)):
             break
