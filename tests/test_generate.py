@@ -157,3 +157,9 @@ def test_a_fresh_draw_is_named_apart_and_drawn_from_its_own_seeds() -> None:
     for entry in (fresh[1], fresh[17]):  # a sequence and a reach-avoid task
         assert (SUITE.parent / "suite-fresh" / f"{entry.name}.yaml").read_text() \
             == generate_entry(entry).text
+    # and so is the second fresh draw (bench/suite-fresh2, seed 3000)
+    fresh2 = suite(3000, "fresh2")
+    for entry in (fresh2[5], fresh2[22]):  # a sequence and a patrol task
+        assert entry.name.startswith("fresh2-")
+        assert (SUITE.parent / "suite-fresh2" / f"{entry.name}.yaml").read_text() \
+            == generate_entry(entry).text
