@@ -25,7 +25,7 @@ which collected the latest, is the one taken.
 The guard (`anchor_guard` g, issue 9): the ratchet keeps the anchor competent, but nothing kept
 pi_k near it. Step 2's bound h_D is loose (nu fell to 0 in the first 20 updates of every
 reach_avoid run), and where the task's cheapest route is hard to find, the cheapest policy in
-reach is the one that gives the task up: step 3 walked reach_avoid from 100% to 0-50%
+reach is the one that gives the task up: the updates walked reach_avoid from 100% to 0-50%
 completion in a few updates (seeds 0 and 2; the failed episodes cost 10-190 against the
 completed ones' 300-400, h_C 150). So when a full window completes less than the best record by
 more than g,
@@ -39,8 +39,8 @@ the KL bound of the cost projection becomes `trust` x proj_target_kl, trust mult
 `anchor_guard_shrink` at each rollback and divided by it (up to 1) at each move of the anchor.
 
 Measured, it is not the fix, and it is off by default (`anchor_guard: null`): at g = 0.2 the
-walk away from the task repeated after every rollback, with step 3's bound shrunk or not
-(reach_avoid final completion, seed 0: 63.1% unguarded, 60.9% rollback only, 66.2% with the
+walk away from the task repeated after every rollback, with step 3's bound shrunk or not, and
+in updates where step 3 was idle too, so step 3 is not all of it (reach_avoid final completion, seed 0: 63.1% unguarded, 60.9% rollback only, 66.2% with the
 shrink, eval 0% throughout; seed 2: 44.4%, 60.8%, 51.7%; fresh-15 of the fresh draw: eval
 complete / safe 0% / 100% -> 100% / 0%), and replayed on the finished case2 runs it would have
 fired in their first 6-15 updates, on dips those runs climb out of by themselves (README,
