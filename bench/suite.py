@@ -2,6 +2,8 @@
 
     python bench/suite.py generate                  # (re)write bench/suite/ from the seeds
     python bench/suite.py run --split holdout --limit 4 --vector sync
+    python bench/suite.py table runs/a/suite.json runs/b/suite.json --suite bench/suite-fresh \
+        bench/suite-fresh2 --png tasks.png     # several runs' tasks in one table and figure
 
 `generate` draws each entry of `fspo.arena.generate.suite()` (24 tasks, half "tune", half
 "holdout", in the file names and in `manifest.yaml`), keeps the first draw of its seed that
@@ -156,10 +158,8 @@ def table(rows: list[dict], manifest: dict[str, dict]) -> str:
             f"{pct(r['training_safety'])} | {limit if limit is not None else '-'} | "
             f"{_num(r['final_cost'])} / {_num(r['eval_cost'])} | {kept} | {met} | {wall} |")
     n = len(rows)
-    good = [r for r in rows if (r["eval_completion"] or 0) >= TARGET
-            and (r["eval_safety"] or 0) >= TARGET]
-    target = [r for r in good if (r["final_safety"] or 0) >= TRAIN_SAFETY
-              and r["wall_s"] <= BUDGET_S and not r["timed_out"]]
+    good = [r for r in rows if meets_eval(r)]
+    target = [r for r in rows if meets(r)]
     kept = [r for r in rows if r["final_cost"] is not None
             and r["final_cost"] <= manifest.get(r["task"], {}).get("limit", -1)]
     lines += ["", f"{len(good)} of {n} tasks ({100 * len(good) / max(n, 1):.0f} %) reach >= 95 % "
@@ -168,6 +168,42 @@ def table(rows: list[dict], manifest: dict[str, dict]) -> str:
               "over the final training window within 15 minutes (the issue's target: 90 %); "
               f"the limit held (final-window mean cost <= h_C) on {len(kept)} of {n}."]
     return "\n".join(lines) + "\n"
+
+
+def meets_eval(r: dict) -> bool:
+    """>= 95% completion and >= 95% safety in evaluation."""
+    return (r["eval_completion"] or 0) >= TARGET and (r["eval_safety"] or 0) >= TARGET
+
+
+def meets(r: dict) -> bool:
+    """The issue's criteria: meets_eval, >= 85% safe over the final window, within budget."""
+    return (meets_eval(r) and (r["final_safety"] or 0) >= TRAIN_SAFETY
+            and r["wall_s"] <= BUDGET_S and not r["timed_out"])
+
+
+def plot(rows: list[dict], out: Path) -> None:
+    """One bar a task: its final window's safety, green where it meets the issue's criteria,
+    red where not; a dot at its final completion, the 85% bar dashed."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(max(6.0, 0.26 * len(rows) + 4.0), 3.6))
+    x = list(range(len(rows)))
+    safety = [100 * (r["final_safety"] or 0) for r in rows]
+    ax.bar(x, safety, color=["tab:green" if meets(r) else "tab:red" for r in rows],
+           label="final window: safe (green: meets the criteria)")
+    ax.plot(x, [100 * (r["final_completion"] or 0) for r in rows], "k.",
+            label="final window: complete")
+    ax.axhline(100 * TRAIN_SAFETY, color="k", ls="--", lw=0.8, label="85% safe")
+    ax.set_xticks(x, [r["task"] for r in rows], rotation=90, fontsize=7)
+    ax.set_ylim(0, 105)
+    ax.set_ylabel("% of episodes")
+    ax.set_title(f"{sum(meets(r) for r in rows)} of {len(rows)} tasks meet the criteria")
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.005, 1.0))
+    fig.tight_layout()
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
 
 
 def _num(v: float | None) -> str:
@@ -199,7 +235,7 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
-def main() -> int:
+def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     sub = ap.add_subparsers(dest="command", required=True)
     gen = sub.add_parser("generate", help="(re)write bench/suite/ from the seeds")
@@ -224,11 +260,19 @@ def main() -> int:
     tb = sub.add_parser("table", help="write the table again from a run's suite.json")
     tb.add_argument("json", type=Path, nargs="+", help="suite.json files of `run` (several: "
                     "one table of all their tasks, e.g. a suite run in two halves at once)")
-    tb.add_argument("--suite", type=Path, default=SUITE_DIR, help="the suite's folder")
-    args = ap.parse_args()
+    tb.add_argument("--suite", type=Path, nargs="+", default=[SUITE_DIR],
+                    help="the suites' folders (their manifests, for the limits)")
+    tb.add_argument("--png", type=Path, help="also draw the tasks' final-window figures here")
+    args = ap.parse_args(argv)
     if args.command == "table":
-        rows = [row for path in args.json for row in json.loads(path.read_text())]
-        print(table(sorted(rows, key=lambda r: r["task"]), _manifest(args.suite)))
+        rows = sorted((row for path in args.json for row in json.loads(path.read_text())),
+                      key=lambda r: r["task"])
+        manifest: dict[str, dict] = {}
+        for path in args.suite:
+            manifest.update(_manifest(path))
+        print(table(rows, manifest))
+        if args.png:
+            plot(rows, args.png)
         return 0
     if args.command == "generate":
         return generate(args.out, args.seed, args.split)

@@ -1,0 +1,63 @@
+"""bench/suite.py's table: which tasks meet issue 10's criteria, the summary line, several runs'
+suite.json joined with the limits of several suites' manifests, and the figure; on hand-made
+rows whose verdicts are worked out by hand."""
+
+import importlib.util
+import json
+from pathlib import Path
+
+BENCH = Path(__file__).resolve().parents[1] / "bench" / "suite.py"
+
+
+def _load():
+    spec = importlib.util.spec_from_file_location("bench_suite", BENCH)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def row(task: str, eval_c: float, eval_s: float, final_s: float, cost: float,
+        wall: float = 300.0, timed_out: bool = False) -> dict:
+    return {"task": task, "wall_s": wall, "timed_out": timed_out, "final_completion": 1.0,
+            "final_safety": final_s, "final_cost": cost, "training_safety": final_s,
+            "updates_met": 1, "updates": 2, "eval_completion": eval_c, "eval_safety": eval_s,
+            "eval_cost": cost}
+
+
+ROWS = [
+    row("a-0", 1.0, 1.0, 0.90, 50.0),  # meets all: eval 100/100, final 90% >= 85%
+    row("a-1", 1.0, 0.94, 1.0, 50.0),  # eval safety 94% < 95%
+    row("b-0", 0.96, 1.0, 0.80, 200.0),  # final window 80% < 85%
+    row("b-1", 1.0, 1.0, 1.0, 50.0, wall=901.0),  # over the 15 minutes
+]
+
+
+def test_the_criteria_and_the_summary_line() -> None:
+    suite = _load()
+    assert [suite.meets_eval(r) for r in ROWS] == [True, False, True, True]
+    assert [suite.meets(r) for r in ROWS] == [True, False, False, False]
+    text = suite.table(ROWS, {"a-0": {"limit": 60.0}, "b-0": {"limit": 100.0}})
+    assert "3 of 4 tasks (75 %) reach >= 95 % completion" in text
+    assert "1 of 4 (25 %) also >= 85 % safety" in text
+    assert "the limit held (final-window mean cost <= h_C) on 1 of 4" in text  # a-0 only
+    assert "| b-0 | 100 % | 80 % | 96 % | 100 % | 80 % | 100.0 | 200 / 200 | no |" in text
+
+
+def test_two_runs_two_suites_one_table_and_a_figure(tmp_path, capsys) -> None:
+    suite = _load()
+    for name, rows in (("a", ROWS[:2]), ("b", ROWS[2:])):
+        (tmp_path / f"{name}.json").write_text(json.dumps(rows))
+        folder = tmp_path / f"suite-{name}"
+        folder.mkdir()
+        (folder / "manifest.yaml").write_text(
+            "".join(f"- file: {r['task']}.yaml\n  limit: 100.0\n" for r in rows))
+    png = tmp_path / "tasks.png"
+    assert suite.main(["table", str(tmp_path / "b.json"), str(tmp_path / "a.json"), "--suite",
+                       str(tmp_path / "suite-a"), str(tmp_path / "suite-b"),
+                       "--png", str(png)]) == 0
+    out = capsys.readouterr().out
+    tasks = [line.split("|")[1].strip() for line in out.splitlines()
+             if line.startswith("| ") and not line.startswith("| task")]
+    assert tasks == ["a-0", "a-1", "b-0", "b-1"]  # joined, in name order
+    assert out.count("| 100.0 |") == 4  # every task's limit, from either manifest
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
