@@ -39,12 +39,13 @@ the KL bound of the cost projection becomes `trust` x proj_target_kl, trust mult
 `anchor_guard_shrink` at each rollback and divided by it (up to 1) at each move of the anchor.
 
 Measured, it is not the fix, and it is off by default (`anchor_guard: null`): at g = 0.2 the
-walk away from the task repeated after every rollback, with step 3's bound shrunk or not, and
-in updates where step 3 was idle too, so step 3 is not all of it (reach_avoid final
-completion, seed 0: 63.1% unguarded, 60.9% rollback only, 66.2% with the shrink, eval 0%
-throughout; seed 2: 44.4%, 60.8%, 51.7%; fresh-15 of the fresh draw: eval complete / safe
-0% / 100% -> 100% / 0%), and replayed on the finished case2 runs it would have fired in their
-first 6-15 updates, on dips those runs climb out of by themselves (README, issue 9).
+walk away from the task repeated after every rollback, with step 3's bound shrunk or not
+(reach_avoid final completion, seed 0: 63.1% unguarded, 60.9% rollback only, 66.2% with the
+shrink, eval 0% throughout; seed 2: 44.4%, 60.8%, 51.7%; fresh-15 of the fresh draw: eval
+complete / safe 0% / 100% -> 100% / 0%). Step 1 alone from the same pi_B keeps 100%: the
+anchor the cost pressure has led to is a route that only just completes, and a rollback
+restores it. Replayed on the finished case2 runs the guard would have fired in their first
+6-15 updates, on dips those runs climb out of by themselves (README, issue 9).
 """
 
 from __future__ import annotations
