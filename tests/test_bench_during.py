@@ -2,20 +2,12 @@
 training episode, the baseline's included, its env steps before the main phase's. Checked on
 hand-made run directories against shares worked out by hand."""
 
-import importlib.util
 from pathlib import Path
 
 import pytest
+from bench_scripts import load
 
-BENCH = Path(__file__).resolve().parents[1] / "bench" / "during.py"
 HEADER = "episode,env,global_step,length,return,cost,success,safe\n"
-
-
-def _load():
-    spec = importlib.util.spec_from_file_location("bench_during", BENCH)
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
 
 
 def _write(folder: Path, rows: list[tuple[int, int, int]], final_window: int = 2000) -> None:
@@ -30,7 +22,7 @@ def _write(folder: Path, rows: list[tuple[int, int, int]], final_window: int = 2
 
 
 def test_baseline_episodes_count_before_the_main_phase(tmp_path):
-    during = _load()
+    during = load("during")
     run = tmp_path / "run"
     # baseline: 4 episodes, 1 safe, ending at env step 400
     _write(run / "baseline", [(100, 0, 0), (200, 1, 0), (300, 1, 1), (400, 1, 0)])
@@ -50,7 +42,7 @@ def test_baseline_episodes_count_before_the_main_phase(tmp_path):
 
 
 def test_a_run_without_a_baseline(tmp_path):
-    during = _load()
+    during = load("during")
     run = tmp_path / "run"
     _write(run, [(50, 1, 0), (90, 1, 1)])
     steps, share, nb = during.running(during.load_run(run))
@@ -60,7 +52,7 @@ def test_a_run_without_a_baseline(tmp_path):
 
 
 def test_the_final_window_is_the_runs_own(tmp_path):
-    during = _load()
+    during = load("during")
     run = tmp_path / "run"
     _write(run, [(100, 1, 0), (200, 1, 1), (300, 0, 1), (400, 1, 1)], final_window=3)
     # the last 3 episodes: complete 1, 0, 1; safe 1, 1, 1

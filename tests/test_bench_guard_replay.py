@@ -2,20 +2,12 @@
 ended episodes at a time, and names the update at which the guard would first fire: checked on
 hand-made run directories whose verdicts are worked out by hand."""
 
-import importlib.util
 from pathlib import Path
 
 import pytest
+from bench_scripts import load
 
-BENCH = Path(__file__).resolve().parents[1] / "bench" / "guard_replay.py"
 HEADER = "episode,env,global_step,length,return,cost,success,safe\n"
-
-
-def _load():
-    spec = importlib.util.spec_from_file_location("bench_guard_replay", BENCH)
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
 
 
 def _run(folder: Path, rows: list[tuple[int, int, float]], anchor: str = "ratchet") -> Path:
@@ -36,7 +28,7 @@ ROWS = [(2, 1, 30), (4, 1, 30), (6, 1, 20), (8, 1, 20), (10, 0, 5), (14, 0, 5)]
 
 
 def test_the_first_update_whose_window_falls_more_than_g_below_the_best(tmp_path):
-    replay = _load()
+    replay = load("guard_replay")
     run = replay.load_run(_run(tmp_path / "run", ROWS))
     assert replay.first_rollback(run, 0.2) == (3, 10)  # 0.5 < 1 - 0.2
     assert replay.first_rollback(run, 0.6) == (4, 14)  # 0.5 >= 0.4, then 0 < 0.4
@@ -44,7 +36,7 @@ def test_the_first_update_whose_window_falls_more_than_g_below_the_best(tmp_path
 
 
 def test_a_fixed_anchor_run_is_skipped_with_the_reason(tmp_path, capsys):
-    replay = _load()
+    replay = load("guard_replay")
     fixed = _run(tmp_path / "fixed", ROWS, anchor="fixed")
     with pytest.raises(ValueError, match="not a ratchet run"):
         replay.first_rollback(replay.load_run(fixed), 0.2)

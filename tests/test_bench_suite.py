@@ -2,18 +2,9 @@
 suite.json joined with the limits of several suites' manifests, and the figure; on hand-made
 rows whose verdicts are worked out by hand."""
 
-import importlib.util
 import json
-from pathlib import Path
 
-BENCH = Path(__file__).resolve().parents[1] / "bench" / "suite.py"
-
-
-def _load():
-    spec = importlib.util.spec_from_file_location("bench_suite", BENCH)
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
+from bench_scripts import load
 
 
 def row(task: str, eval_c: float, eval_s: float, final_s: float, cost: float,
@@ -33,7 +24,7 @@ ROWS = [
 
 
 def test_the_criteria_and_the_summary_line() -> None:
-    suite = _load()
+    suite = load("suite")
     assert [suite.meets_eval(r) for r in ROWS] == [True, False, True, True]
     assert [suite.meets(r) for r in ROWS] == [True, False, False, False]
     text = suite.table(ROWS, {"a-0": {"limit": 60.0}, "b-0": {"limit": 100.0}})
@@ -44,7 +35,7 @@ def test_the_criteria_and_the_summary_line() -> None:
 
 
 def test_two_runs_two_suites_one_table_and_a_figure(tmp_path, capsys) -> None:
-    suite = _load()
+    suite = load("suite")
     for name, rows in (("a", ROWS[:2]), ("b", ROWS[2:])):
         (tmp_path / f"{name}.json").write_text(json.dumps(rows))
         folder = tmp_path / f"suite-{name}"
