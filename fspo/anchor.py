@@ -79,18 +79,16 @@ class AnchorRatchet:
         them is to become the anchor."""
         for row in rows:
             self.episodes.append((float(row["success"]), float(row[self.cost_key])))
-        if len(self.episodes) < self.window:
+        now = self.window_record()
+        if now is None:
             return False
-        completion = sum(s for s, _ in self.episodes) / self.window
-        cost = sum(c for _, c in self.episodes) / self.window
-        now = Record(completion, cost)
         if self.record is None:  # pi_B's own record
-            self.record, self.best_completion = now, completion
+            self.record, self.best_completion = now, now.completion
             return False
         if not self.better(now, self.record):
             return False
         self.record = now
-        self.best_completion = max(self.best_completion, completion)
+        self.best_completion = max(self.best_completion, now.completion)
         self.moves += 1
         self.trust = min(1.0, self.trust / self.shrink)  # a step that paid: trust grows back
         return True
@@ -98,10 +96,17 @@ class AnchorRatchet:
     def lost(self) -> bool:
         """The guard (module docstring): the full window completes less than the best record
         by more than `guard` (never before pi_B's own record, never without a guard)."""
-        if self.guard is None or self.record is None or len(self.episodes) < self.window:
+        now = self.window_record()
+        if self.guard is None or self.record is None or now is None:
             return False
-        completion = sum(s for s, _ in self.episodes) / self.window
-        return completion < self.best_completion - self.guard
+        return now.completion < self.best_completion - self.guard
+
+    def window_record(self) -> Record | None:
+        """The window's completion and mean cost (None until it is full)."""
+        if len(self.episodes) < self.window:
+            return None
+        return Record(sum(s for s, _ in self.episodes) / self.window,
+                      sum(c for _, c in self.episodes) / self.window)
 
     def roll_back(self) -> None:
         """pi_k has been set back to the anchor: count it and judge afresh."""
