@@ -199,6 +199,15 @@ class TrainConfig(BaseModel):
     # eqs. 11 and 16 with max(surrogate, 0): a met constraint does not move the policy
     # (fspo.losses.projection_loss); False = the printed nu * D-hat, mu * C-hat
     projection_hinge: bool = Field(True, description="projections only of violated constraints")
+    # step 3 keeps step 1's reward (issue 9, fspo.algos.projection.project's `keep`): each of
+    # its steps has the component that would lower the reward surrogate to first order taken
+    # out, so cost is lowered along routes that keep the task, not by attempting it less often
+    proj_keep_reward: bool = Field(False, description="step 3 takes no step that lowers the "
+                                   "reward surrogate to first order (gradient surgery)")
+    proj_backtracks: Whole | None = Field(8, description="with proj_keep_reward, halvings of "
+                                          "step 3's displacement until the reward surrogate "
+                                          "is back at its value at step 3's start (then "
+                                          "undone); null: first order only, no line search")
     beta: float = Field(1.0, description="eq. 12 trust coefficient beta_k")
     eta: float = Field(1.0, description="eq. 17 trust coefficient eta_k")
     h_d: float = Field(100.0, description="divergence limit h^D (discounted episode sum of D)")

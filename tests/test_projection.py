@@ -6,8 +6,8 @@ from __future__ import annotations
 
 import torch
 
-from fspo.algos.fspo import cost_surrogate
-from fspo.algos.projection import project
+from fspo.algos.fspo import cost_surrogate, reward_surrogate
+from fspo.algos.projection import backtrack, keep_step, project
 from fspo.buffer import Batch
 from fspo.config import TrainConfig
 from fspo.networks import GaussianActor, gaussian_log_prob
@@ -77,3 +77,135 @@ def test_each_projection_starts_from_a_fresh_optimiser():
     for actor in (first, second):
         project(actor, batch, c_hat, multiplier=3.0, cfg=cfg())
     assert torch.equal(params(first), params(second))
+
+
+def test_keep_step_takes_out_only_a_component_that_lowers_the_kept_objective():
+    """Hand-worked: Delta = (-1, 1) against g = (1, 0) has Delta.g = -1 < 0, so the step
+    becomes Delta - (-1 / 1) g = (0, 1); Delta = (1, 1) has Delta.g = 1 and is kept as it is."""
+    p = [torch.nn.Parameter(torch.tensor([-1.0, 1.0]))]
+    assert keep_step(p, [torch.zeros(2)], (torch.tensor([1.0, 0.0]),))
+    assert torch.equal(p[0].detach(), torch.tensor([0.0, 1.0]))
+    q = [torch.nn.Parameter(torch.tensor([3.0, 3.0]))]
+    assert not keep_step(q, [torch.tensor([2.0, 2.0])], (torch.tensor([1.0, 0.0]),))
+    assert torch.equal(q[0].detach(), torch.tensor([3.0, 3.0]))
+
+
+def test_keep_step_spans_several_tensors_as_one_vector():
+    """Delta = ((-2), (1, 1)), g = ((1), (1, -1)): Delta.g = -2 - 0 = -2, g.g = 3, so Delta' =
+    Delta + (2/3) g = ((-4/3), (5/3, 1/3)), orthogonal to g."""
+    p = [torch.nn.Parameter(torch.tensor([-2.0])), torch.nn.Parameter(torch.tensor([1.0, 1.0]))]
+    g = (torch.tensor([1.0]), torch.tensor([1.0, -1.0]))
+    assert keep_step(p, [torch.zeros(1), torch.zeros(2)], g)
+    assert torch.allclose(p[0].detach(), torch.tensor([-4 / 3]))
+    assert torch.allclose(p[1].detach(), torch.tensor([5 / 3, 1 / 3]))
+    assert abs(float((p[0].detach() * g[0]).sum() + (p[1].detach() * g[1]).sum())) < 1e-6
+
+
+def with_reward(batch: Batch, adv_r: torch.Tensor) -> Batch:
+    return batch._replace(adv_r=adv_r)
+
+
+def test_step_3_keeping_the_reward_does_not_trade_it_for_cost():
+    """Reward and cost both rise with the first action: the plain projection lowers the cost
+    by lowering the reward. Keeping the reward, the first-order surgery alone still loses
+    some reward over 20 steps of lr 1e-2 (curvature), and the line search then finds no
+    point of its segment with the reward at least the anchor's and the cost at most the
+    anchor's: the projection ends at the anchor, both unchanged."""
+    results = {}
+    for keep in (False, True):
+        actor, batch, c_hat = setup(j_c=2.0, h_c=1.0)
+        batch = with_reward(batch, batch.adv_c.clone())
+        r_hat = reward_surrogate(batch)
+        start = params(actor)
+        with torch.no_grad():
+            r0, c0 = float(r_hat(*actor(batch.obs))), float(c_hat(*actor(batch.obs)))
+        kl, _ = project(actor, batch, c_hat, 1.0, cfg(), keep=r_hat if keep else None)
+        with torch.no_grad():
+            results[keep] = (float(r_hat(*actor(batch.obs))) - r0,
+                             float(c_hat(*actor(batch.obs))) - c0)
+    assert results[False][0] < -0.05 and results[False][1] < -0.05
+    assert results[True] == (0.0, 0.0)
+    assert torch.equal(params(actor), start) and kl == 0.0
+
+
+class Point(torch.nn.Module):
+    """An "actor" of one parameter x whose mean is x at every state."""
+
+    def __init__(self, x: float) -> None:
+        super().__init__()
+        self.x = torch.nn.Parameter(torch.tensor([x]))
+
+    def forward(self, obs: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        return self.x.expand(obs.shape[0], 1), torch.zeros(obs.shape[0], 1)
+
+
+def test_the_line_search_keeps_the_longest_step_that_loses_neither():
+    """Hand-worked on the segment from x = 0 (start) to x = 4 (end), keep = 1 - (x - 1)^2
+    (0 at the start): x = 4 gives keep -8 < 0; x = 2 gives keep 0 >= 0. With surrogate -x
+    (0 at the start, -2 at x = 2) x = 2 is kept; with surrogate +x every x = 4 / 2^k > 0 raises
+    it and the step is undone; with no halvings allowed only x = 4 is tried, and undone."""
+    batch = Batch(*([torch.zeros(3, 1)] * 12))
+
+    def keep(mean, log_std):
+        return 1 - (mean[0, 0] - 1) ** 2
+
+    for surrogate, tries, x in ((lambda m, s: -m[0, 0], 8, 2.0), (lambda m, s: m[0, 0], 8, 0.0),
+                                (lambda m, s: -m[0, 0], 0, 0.0)):
+        point = Point(4.0)
+        kl, value = backtrack(point, batch, surrogate, keep, [torch.tensor([0.0])], tries,
+                              (9.0, 9.0))
+        assert float(point.x.detach()) == x
+        # KL(N(0, 1) || N(x, 1)) = x^2 / 2
+        with torch.no_grad():
+            assert kl == x ** 2 / 2 and value == float(surrogate(point(batch.obs)[0], None))
+
+
+def test_step_3_keeping_the_reward_still_lowers_a_cost_it_does_not_conflict_with():
+    """Reward on the second action, cost on the first: lowering the cost costs no reward, so
+    keeping the reward still projects toward feasibility."""
+    actor, batch, c_hat = setup(j_c=2.0, h_c=1.0)
+    batch = with_reward(batch, batch.actions[:, 1] - batch.actions[:, 1].mean())
+    r_hat = reward_surrogate(batch)
+    with torch.no_grad():
+        c0 = float(c_hat(*actor(batch.obs)))
+    project(actor, batch, c_hat, 1.0, cfg(), keep=r_hat)
+    with torch.no_grad():
+        assert float(c_hat(*actor(batch.obs))) < c0 - 0.1
+
+
+def test_fspo_step_3_is_given_the_reward_surrogate_only_when_asked(tmp_path, monkeypatch):
+    """The wiring: with proj_keep_reward, step 3's projection receives step 1's objective on
+    the same batch (0 at the rollout's own policy: normalised advantages have mean 0), and
+    step 2's never does; without it neither does."""
+    from test_trainer import collect_and_update, toy_config
+
+    import fspo.algos.fspo as fspo_module
+    from fspo.trainer import Trainer
+
+    calls: list[tuple[float | None, float]] = []
+    real = fspo_module.project
+
+    def spy(actor, batch, surrogate, multiplier, cfg, target_kl=None, keep=None):
+        value = None
+        if keep is not None:
+            with torch.no_grad():
+                value = float(keep(batch.mean, batch.log_std))
+        calls.append((value, multiplier))
+        return real(actor, batch, surrogate, multiplier, cfg, target_kl, keep)
+
+    monkeypatch.setattr(fspo_module, "project", spy)
+    for keep in (True, False):
+        calls.clear()
+        base = Trainer(toy_config(algo="ppo", total_steps=128), tmp_path / f"b{keep}",
+                       log=lambda s: None)
+        tr = Trainer(toy_config(algo="fspo_m", proj_keep_reward=keep), tmp_path / f"r{keep}",
+                     baseline=base.agent.policy, log=lambda s: None)
+        collect_and_update(tr)
+        assert len(calls) == 2  # step 2, then step 3
+        assert calls[0][0] is None
+        if keep:
+            assert calls[1][0] is not None and abs(calls[1][0]) < 1e-5
+        else:
+            assert calls[1][0] is None
+        tr.envs.close()
+        base.envs.close()

@@ -40,6 +40,18 @@ def cost_surrogate(batch: Batch, j_c: float, eta: float, h_c: float, gamma: floa
     return c_hat
 
 
+def reward_surrogate(batch: Batch) -> Surrogate:
+    """Step 1's objective, E[ratio * A^R] with A^R normalised over the batch, as a function of
+    pi_theta: what step 3 keeps with `proj_keep_reward` (fspo.algos.projection.project)."""
+    adv = (batch.adv_r - batch.adv_r.mean()) / (batch.adv_r.std() + 1e-8)
+
+    def r_hat(mean: torch.Tensor, log_std: torch.Tensor) -> torch.Tensor:
+        ratio = torch.exp(gaussian_log_prob(mean, log_std, batch.actions) - batch.logp)
+        return (ratio * adv).mean()
+
+    return r_hat
+
+
 def divergence_surrogate(batch: Batch, pi_b: tuple[torch.Tensor, torch.Tensor],
                          div_old: torch.Tensor, scale: float, j_d: float, beta: float,
                          h_d: float, gamma: float) -> Surrogate:
@@ -76,8 +88,9 @@ def fspo_update(agent: FSPOAgent, batch: Batch) -> dict[str, float]:
     if variant.projects_cost:  # line 8 -> theta_{k+1}
         s_c = agent.scalers[1].scale
         c_hat = cost_surrogate(batch, agent.j_c / s_c, cfg.eta / s_c, agent.h_c / s_c, cfg.gamma)
+        keep = reward_surrogate(batch) if cfg.proj_keep_reward else None
         metrics["proj_c_kl"], metrics["C_hat"] = project(
-            actor, batch, c_hat, agent.mu.value, cfg, agent.cost_step_kl())
+            actor, batch, c_hat, agent.mu.value, cfg, agent.cost_step_kl(), keep)
         agent.mu.update(relative_violation(agent.j_c, agent.h_c, cfg.violation_clip), 0.0)  # 9
     return metrics
 
