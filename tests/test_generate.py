@@ -163,3 +163,22 @@ def test_a_fresh_draw_is_named_apart_and_drawn_from_its_own_seeds() -> None:
         assert entry.name.startswith("fresh2-")
         assert (SUITE.parent / "suite-fresh2" / f"{entry.name}.yaml").read_text() \
             == generate_entry(entry).text
+
+
+def test_a_tight_draw_sets_its_limit_by_its_own_rule() -> None:
+    """bench/suite-tight (seed 5000, `--limit-factor 1.1 --limit-slack 10`): the same arenas a
+    1.5 / 50 draw of those seeds gives, only cost.limit differs, and it is 10 ceil(max(1.1 c,
+    c + 10) / 10) of the cheapest route's cost c (tight-00: c = 232 -> max(255.2, 242) -> 260)."""
+    tight = suite(5000, "tight")
+    for entry in (tight[0], tight[20]):  # a sequence and a patrol task
+        g = generate_entry(entry, (1.1, 10.0))
+        assert (SUITE.parent / "suite-tight" / f"{entry.name}.yaml").read_text() == g.text
+        c = g.check.rollout.cost
+        task = yaml.safe_load(g.text)
+        assert task["cost"]["limit"] == 10 * math.ceil(max(1.1 * c, c + 10) / 10)
+        loose = yaml.safe_load(generate_entry(entry).text)
+        assert loose["cost"]["limit"] == 10 * math.ceil(max(1.5 * c, c + 50) / 10)
+        assert {k: v for k, v in loose.items() if k != "cost"} == \
+            {k: v for k, v in task.items() if k != "cost"}
+    assert yaml.safe_load((SUITE.parent / "suite-tight" / "tight-00-sequence2.yaml")
+                          .read_text())["cost"]["limit"] == 260

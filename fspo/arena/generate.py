@@ -77,16 +77,18 @@ class Rejected:
 
 
 def generate_task(seed: int, template: str, size: int | None = None, name: str = "",
-                  attempts: int = ATTEMPTS) -> Generated:
+                  attempts: int = ATTEMPTS,
+                  limit: tuple[float, float] = (LIMIT_FACTOR, LIMIT_SLACK)) -> Generated:
     """The first draw from `seed` (attempt 0, 1, ...) that passes (module docstring); `size`:
-    the number of regions of a sequence or order (default drawn). RuntimeError after
-    `attempts` rejected draws."""
+    the number of regions of a sequence or order (default drawn); `limit`: (factor, slack) of
+    cost.limit = max(factor x cheapest, cheapest + slack). RuntimeError after `attempts`
+    rejected draws."""
     if template not in TEMPLATES:
         raise ValueError(f"template {template!r} is not one of {', '.join(TEMPLATES)}")
     rejected: list[Rejected] = []
     for attempt in range(attempts):
         task = draw(seed, attempt, template, size, name or f"{template}-{seed}")
-        outcome = settle(task, template)
+        outcome = settle(task, template, limit)
         if isinstance(outcome, Rejected):
             rejected.append(replace(outcome, seed=seed, attempt=attempt))
             continue
@@ -269,7 +271,9 @@ def _obstacle_entry(o: Obstacle) -> dict[str, Any]:
 # -- settling the limits by the check --------------------------------------------------------
 
 
-def settle(task: dict[str, Any], template: str) -> tuple[str, Check] | Rejected:
+def settle(task: dict[str, Any], template: str,
+           limit_rule: tuple[float, float] = (LIMIT_FACTOR, LIMIT_SLACK)
+           ) -> tuple[str, Check] | Rejected:
     """d_safe, max_steps and cost.limit from the check (module docstring): the YAML text and
     the check of the final task, or why the draw is rejected."""
     found = _safe_route(task, template)
@@ -287,7 +291,8 @@ def settle(task: dict[str, Any], template: str) -> tuple[str, Check] | Rejected:
     text = dump(task)
     spec = load_task(yaml.safe_load(text))
     check = check_task(spec)  # the cost at the final max_steps (an LDBA task pays to the end)
-    limit = max(LIMIT_FACTOR * check.cost, check.cost + LIMIT_SLACK)
+    factor, slack = limit_rule
+    limit = max(factor * check.cost, check.cost + slack)
     task["cost"]["limit"] = float(10 * math.ceil(limit / 10))
     text = dump(task)
     final = check_task(load_task(yaml.safe_load(text)))
@@ -395,5 +400,6 @@ def suite(seed: int = SUITE_SEED, split: str | None = None) -> tuple[SuiteEntry,
                  for i, (template, size) in enumerate(_PLAN))
 
 
-def generate_entry(entry: SuiteEntry) -> Generated:
-    return generate_task(entry.seed, entry.template, entry.size, name=entry.name)
+def generate_entry(entry: SuiteEntry,
+                   limit: tuple[float, float] = (LIMIT_FACTOR, LIMIT_SLACK)) -> Generated:
+    return generate_task(entry.seed, entry.template, entry.size, name=entry.name, limit=limit)
