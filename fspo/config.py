@@ -202,9 +202,10 @@ class TrainConfig(BaseModel):
     # step 3 keeps step 1's reward (issue 9, fspo.algos.projection.project's `keep`): each of
     # its steps has the component that would lower the reward surrogate to first order taken
     # out, so cost is lowered along routes that keep the task, not by attempting it less often
-    proj_keep_reward: bool = Field(False, description="step 3 takes no step that lowers the "
+    # (an expected-cost limit is otherwise met by giving up some episodes: README, issue 9)
+    proj_keep_reward: bool = Field(True, description="step 3 takes no step that lowers the "
                                    "reward surrogate to first order (gradient surgery)")
-    proj_backtracks: Whole | None = Field(8, description="with proj_keep_reward, halvings of "
+    proj_backtracks: Whole | None = Field(None, description="with proj_keep_reward, halvings of "
                                           "step 3's displacement until the reward surrogate "
                                           "is back at its value at step 3's start (then "
                                           "undone); null: first order only, no line search")
@@ -466,6 +467,7 @@ def settings_of(items: Iterable[str]) -> tuple[dict[str, Any], dict[str, str]]:
 # shape, same shaping), not with today's defaults.
 RECORDED_BEFORE = {
     "distance": "euclidean", "guide": False, "violation_clip": 0.0, "projection_hinge": False,
+    "proj_keep_reward": False,
 }
 
 

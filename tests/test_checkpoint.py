@@ -146,6 +146,10 @@ def test_a_recorded_config_without_new_fields_reads_back_as_trained() -> None:
     assert cfg.distance == "euclidean" and cfg.guide is False
     assert TrainConfig().guide is True and TrainConfig().distance == "geodesic"
     assert config_from_record(TrainConfig().to_dict()) == TrainConfig()
+    # a run from before step 3 kept the reward (issue 9) resumes without it
+    old = TrainConfig().to_dict()
+    del old["proj_keep_reward"]
+    assert config_from_record(old).proj_keep_reward is False and TrainConfig().proj_keep_reward
 
 
 def test_resume_of_a_run_killed_before_its_first_checkpoint_starts_clean(tmp_path):

@@ -107,24 +107,28 @@ def with_reward(batch: Batch, adv_r: torch.Tensor) -> Batch:
 
 def test_step_3_keeping_the_reward_does_not_trade_it_for_cost():
     """Reward and cost both rise with the first action: the plain projection lowers the cost
-    by lowering the reward. Keeping the reward, the first-order surgery alone still loses
-    some reward over 20 steps of lr 1e-2 (curvature), and the line search then finds no
-    point of its segment with the reward at least the anchor's and the cost at most the
-    anchor's: the projection ends at the anchor, both unchanged."""
+    by lowering the reward. Keeping the reward at first order (proj_backtracks None), 20
+    steps of lr 1e-2 still lose some reward to curvature, less than an eighth of the plain
+    projection's loss, and lower the cost far less; with the line search (8 halvings) no
+    point of the segment has the reward at least the anchor's and the cost at most the
+    anchor's, so the projection ends at the anchor, both unchanged."""
     results = {}
-    for keep in (False, True):
+    for keep, backtracks in ((False, None), (True, None), (True, 8)):
         actor, batch, c_hat = setup(j_c=2.0, h_c=1.0)
         batch = with_reward(batch, batch.adv_c.clone())
         r_hat = reward_surrogate(batch)
         start = params(actor)
         with torch.no_grad():
             r0, c0 = float(r_hat(*actor(batch.obs))), float(c_hat(*actor(batch.obs)))
-        kl, _ = project(actor, batch, c_hat, 1.0, cfg(), keep=r_hat if keep else None)
+        kl, _ = project(actor, batch, c_hat, 1.0, cfg(proj_backtracks=backtracks),
+                        keep=r_hat if keep else None)
         with torch.no_grad():
-            results[keep] = (float(r_hat(*actor(batch.obs))) - r0,
-                             float(c_hat(*actor(batch.obs))) - c0)
-    assert results[False][0] < -0.05 and results[False][1] < -0.05
-    assert results[True] == (0.0, 0.0)
+            results[keep, backtracks] = (float(r_hat(*actor(batch.obs))) - r0,
+                                         float(c_hat(*actor(batch.obs))) - c0)
+    plain, first_order, searched = results[False, None], results[True, None], results[True, 8]
+    assert plain[0] < -0.05 and plain[1] < -0.05
+    assert plain[0] / 8 < first_order[0] < 0 and plain[1] / 4 < first_order[1] < 0
+    assert searched == (0.0, 0.0)
     assert torch.equal(params(actor), start) and kl == 0.0
 
 
