@@ -31,8 +31,11 @@ ROOT = Path(__file__).resolve().parents[1]
 # to 3x (fspo.budget, whose resume is tested in test_train_check); the subject here is the sweep
 TINY = ("config: {num_steps: 64, num_envs: 2, num_minibatches: 2, update_epochs: 2, "
         "proj_iters: 2, checkpoint_every: 2, final_window: 10, extend_factor: 1}\n")
+# 40 updates a trial: the one killed past a checkpoint must be far from its end, or on a loaded
+# machine it finished while Tune stopped it and nothing was left to resume
+STEPS, UPDATES = 5120, 40
 SWEEP = (f"tasks: [{ROOT / 'tasks' / 'case1.yaml'}]\nalgos: [ppo_lag, spo_m]\nseeds: [0, 1]\n"
-         "steps: 2560\n" + TINY)
+         f"steps: {STEPS}\n" + TINY)
 
 
 @pytest.fixture(scope="module")
@@ -84,10 +87,18 @@ def descendants(pid: int) -> set[int]:
     return out
 
 
+def updates_logged(run: Path) -> int:
+    try:
+        return max(0, len((run / "updates.csv").read_text().splitlines()) - 1)
+    except OSError:
+        return 0
+
+
 def kill_after_first_trial(sweep_file: Path, out: Path) -> tuple[int, str, set[int]]:
     """`fspo sweep` in a subprocess, killed (SIGTERM) once a trial is done and another one is
-    past a checkpoint; its exit status, output, and the processes it had started. (Ctrl-C
-    lets the running trials go on for up to 10 s while Tune stops them: longer than these.)"""
+    past a checkpoint and at most half way; its exit status, output, and the processes it had
+    started. (Ctrl-C lets the running trials go on for up to 10 s while Tune stops them:
+    longer than these.)"""
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
     with subprocess.Popen([sys.executable, "-m", "cli.main", "sweep", str(sweep_file), "--out",
                            str(out), "--max-concurrent", "2"], cwd=ROOT, env=env, text=True,
@@ -101,7 +112,7 @@ def kill_after_first_trial(sweep_file: Path, out: Path) -> tuple[int, str, set[i
         deadline = time.monotonic() + 60
         while time.monotonic() < deadline:  # a trial between checkpoints, to be resumed
             if any((d / "checkpoint.pt").exists() and not (d / "policy.pt").exists()
-                   for d in out.iterdir() if d.is_dir()):
+                   and updates_logged(d) <= UPDATES // 2 for d in out.iterdir() if d.is_dir()):
                 break
             time.sleep(0.2)
         started = descendants(proc.pid)
