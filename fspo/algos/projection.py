@@ -47,10 +47,11 @@ def project(actor: GaussianActor, batch: Batch, surrogate: Surrogate, multiplier
     reinforcement learning: a perspective of gradient manipulation", PCRPO). It is applied to
     the step Adam takes, not to the gradient fed to it: Adam rescales each coordinate, so a
     gradient orthogonal to g need not give a step orthogonal to g. First order is not all: over
-    several steps the curvature still lowers keep, so the projection ends with a backtracking
-    line search (`backtrack`): its displacement from the anchor is halved until keep is at least
-    its value at the anchor and the surrogate at most its own, up to cfg.proj_backtracks times,
-    and undone if they never are (cfg.proj_backtracks None: no line search).
+    several steps the curvature still lowers keep. With cfg.proj_backtracks = K (None, the
+    default: first order only) the projection ends with a backtracking line search
+    (`backtrack`): its displacement from the anchor is halved until keep is at least its value
+    at the anchor and the surrogate at most its own, up to K times, and undone if they never
+    are (README, issue 9: it keeps the task and gives up the cost).
     """
     target_kl = cfg.proj_target_kl if target_kl is None else target_kl
     optimizer = torch.optim.Adam(actor.parameters(), lr=cfg.proj_lr)
@@ -90,9 +91,8 @@ def backtrack(actor: GaussianActor, batch: Batch, surrogate: Surrogate, keep: Su
               ) -> tuple[float, float]:
     """Halves the actor's displacement from `start` until keep(pi) >= keep(pi_start) and
     surrogate(pi) <= surrogate(pi_start), at most `tries` times, and sets the actor back to
-    `start` if that never holds. Returns (KL to the start
-    policy, surrogate) at the policy kept (`last`, the loop's own values, where nothing
-    changed)."""
+    `start` if that never holds. Returns (KL to the start policy, surrogate) at the policy
+    kept (`last`, the loop's own values, where the whole step is kept)."""
     params = list(actor.parameters())
     end = [p.detach().clone() for p in params]
     with torch.no_grad():
