@@ -36,10 +36,11 @@ BUDGET_S = 15 * 60  # per task
 
 
 def generate(out: Path, seed: int | None = None, split: str | None = None,
-             limit: tuple[float, float] | None = None) -> int:
-    from fspo.arena.generate import LIMIT_FACTOR, LIMIT_SLACK, SUITE_SEED, generate_entry, suite
+             factor: float | None = None, slack: float | None = None) -> int:
+    """`factor` / `slack` of the limit rule: None, fspo.arena.generate.LIMIT_RULE's."""
+    from fspo.arena.generate import LIMIT_RULE, SUITE_SEED, generate_entry, suite
 
-    limit = limit or (LIMIT_FACTOR, LIMIT_SLACK)
+    limit = (LIMIT_RULE[0] if factor is None else factor, LIMIT_RULE[1] if slack is None else slack)
     out.mkdir(parents=True, exist_ok=True)
     (out / "rejected").mkdir(exist_ok=True)
     manifest = []
@@ -53,7 +54,7 @@ def generate(out: Path, seed: int | None = None, split: str | None = None,
             "file": f"{entry.name}.yaml", "split": entry.split, "template": entry.template,
             "seed": entry.seed, "attempt": g.attempt, "formula": spec.task.formula,
             "d_safe": spec.cost.d_safe, "limit": spec.cost.limit,
-            **({} if limit == (LIMIT_FACTOR, LIMIT_SLACK)
+            **({} if limit == LIMIT_RULE
                else {"limit_rule": {"factor": limit[0], "slack": limit[1]}}),
             "max_steps": spec.episode.max_steps, "planner_steps": r.steps,
             "planner_cost": round(r.cost, 1), "planner_visits": r.visits,
@@ -248,10 +249,9 @@ def main(argv: list[str] | None = None) -> int:
                      "the suite's, fspo.arena.generate.SUITE_SEED): another seed is a fresh draw")
     gen.add_argument("--split", default=None, help="one split name for every task of the draw "
                      "(default: tune / holdout alternately)")
-    gen.add_argument("--limit-factor", type=float, default=1.5, help="cost.limit = max(F x "
-                     "the cheapest route's cost, that + slack) (default 1.5, the issue's)")
-    gen.add_argument("--limit-slack", type=float, default=50.0, help="see --limit-factor "
-                     "(default 50)")
+    gen.add_argument("--limit-factor", type=float, help="cost.limit = max(F x the cheapest "
+                     "route's cost, that + slack) (default the issue's 1.5: LIMIT_RULE)")
+    gen.add_argument("--limit-slack", type=float, help="see --limit-factor (default 50)")
     tr = sub.add_parser("run", help="train the default fspo train on the suite's tasks")
     tr.add_argument("--suite", type=Path, default=SUITE_DIR, help="the suite's folder (its "
                     "manifest.yaml), default bench/suite")
@@ -283,7 +283,7 @@ def main(argv: list[str] | None = None) -> int:
             plot(rows, args.png)
         return 0
     if args.command == "generate":
-        return generate(args.out, args.seed, args.split, (args.limit_factor, args.limit_slack))
+        return generate(args.out, args.seed, args.split, args.limit_factor, args.limit_slack)
     return run(args)
 
 

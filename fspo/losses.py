@@ -14,6 +14,12 @@ import torch
 _SQRT_FLOOR = 1e-12
 
 
+def standardised(adv: torch.Tensor) -> torch.Tensor:
+    """Advantages to mean 0, std 1 over the batch (the reward step's, and what the surrogates
+    that keep or compare to it use)."""
+    return (adv - adv.mean()) / (adv.std() + 1e-8)
+
+
 def sqrt_mean_kl(kl_old: torch.Tensor) -> torch.Tensor:
     """sqrt(E_s[KL(pi_k, pi_theta)[s]]), the trust-region penalty of eqs. 6, 12, 17."""
     return torch.sqrt(kl_old.mean().clamp_min(_SQRT_FLOOR))

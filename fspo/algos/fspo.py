@@ -29,11 +29,16 @@ from fspo.multipliers import Multiplier, MultiplierSpec, relative_violation
 from fspo.networks import Policy, gaussian_kl, gaussian_log_prob
 
 
+def likelihood_ratio(batch: Batch, mean: torch.Tensor, log_std: torch.Tensor) -> torch.Tensor:
+    """pi_theta(a|s) / pi_k(a|s) at the batch's actions."""
+    return torch.exp(gaussian_log_prob(mean, log_std, batch.actions) - batch.logp)
+
+
 def cost_surrogate(batch: Batch, j_c: float, eta: float, h_c: float, gamma: float) -> Surrogate:
     """C-hat of eq. 17 as a function of pi_theta (all in the cost critic's unit)."""
 
     def c_hat(mean: torch.Tensor, log_std: torch.Tensor) -> torch.Tensor:
-        ratio = torch.exp(gaussian_log_prob(mean, log_std, batch.actions) - batch.logp)
+        ratio = likelihood_ratio(batch, mean, log_std)
         kl_old = gaussian_kl(batch.mean, batch.log_std, mean, log_std)
         return losses.constraint_surrogate(j_c, ratio, batch.adv_c, kl_old, eta, h_c, gamma)
 
@@ -43,10 +48,10 @@ def cost_surrogate(batch: Batch, j_c: float, eta: float, h_c: float, gamma: floa
 def reward_surrogate(batch: Batch) -> Surrogate:
     """Step 1's objective, E[ratio * A^R] with A^R normalised over the batch, as a function of
     pi_theta: what step 3 keeps with `proj_keep_reward` (fspo.algos.projection.project)."""
-    adv = (batch.adv_r - batch.adv_r.mean()) / (batch.adv_r.std() + 1e-8)
+    adv = losses.standardised(batch.adv_r)
 
     def r_hat(mean: torch.Tensor, log_std: torch.Tensor) -> torch.Tensor:
-        ratio = torch.exp(gaussian_log_prob(mean, log_std, batch.actions) - batch.logp)
+        ratio = likelihood_ratio(batch, mean, log_std)
         return (ratio * adv).mean()
 
     return r_hat
@@ -59,7 +64,7 @@ def divergence_surrogate(batch: Batch, pi_b: tuple[torch.Tensor, torch.Tensor],
     (fspo.losses.divergence_surrogate); J, beta, h already divided by `scale`."""
 
     def d_hat(mean: torch.Tensor, log_std: torch.Tensor) -> torch.Tensor:
-        ratio = torch.exp(gaussian_log_prob(mean, log_std, batch.actions) - batch.logp)
+        ratio = likelihood_ratio(batch, mean, log_std)
         kl_old = gaussian_kl(batch.mean, batch.log_std, mean, log_std)
         div_new = gaussian_kl(mean, log_std, *pi_b)
         return losses.divergence_surrogate(j_d, ratio, batch.adv_d, div_new / scale,

@@ -309,7 +309,7 @@ def _policy_step(agent: OnPolicyAgent, batch: Batch, advantages: torch.Tensor,
     mean, log_std = agent.policy.actor(batch.obs[idx])
     ratio = torch.exp(gaussian_log_prob(mean, log_std, batch.actions[idx]) - batch.logp[idx])
     adv = advantages[idx]
-    adv = (adv - adv.mean()) / (adv.std() + 1e-8)
+    adv = losses.standardised(adv)
     if cfg.reward_step == "clip":
         loss_pi = losses.ppo_clip_loss(ratio, adv, cfg.clip_eps)
     else:

@@ -58,7 +58,8 @@ def project(actor: GaussianActor, batch: Batch, surrogate: Surrogate, multiplier
     with torch.no_grad():
         anchor_mean, anchor_log_std = actor(batch.obs)
     kl_anchor_value, surrogate_value = 0.0, float("nan")
-    start = [p.detach().clone() for p in actor.parameters()]
+    search = keep is not None and cfg.proj_backtracks is not None
+    start = [p.detach().clone() for p in actor.parameters()] if search else []
     for it in range(cfg.proj_iters):
         mean, log_std = actor(batch.obs)
         surr = surrogate(mean, log_std)
@@ -70,16 +71,17 @@ def project(actor: GaussianActor, batch: Batch, surrogate: Surrogate, multiplier
         if it == 0 and (multiplier == 0.0 or (cfg.projection_hinge and surrogate_value <= 0.0)):
             break
         params = list(actor.parameters())
-        keep_grad = (torch.autograd.grad(keep(mean, log_std), params, retain_graph=True)
-                     if keep is not None else None)
-        before = [p.detach().clone() for p in params]
+        if keep is not None:
+            keep_grad = torch.autograd.grad(keep(mean, log_std), params, retain_graph=True)
+            before = [p.detach().clone() for p in params]
         optimizer.zero_grad()
         loss.backward()
         torch.nn.utils.clip_grad_norm_(actor.parameters(), cfg.max_grad_norm)
         optimizer.step()
-        if keep_grad is not None:
+        if keep is not None:
             keep_step(params, before, keep_grad)
-    if keep is not None and cfg.proj_backtracks is not None:
+    if search:
+        assert keep is not None and cfg.proj_backtracks is not None
         kl_anchor_value, surrogate_value = backtrack(actor, batch, surrogate, keep, start,
                                                      cfg.proj_backtracks,
                                                      (kl_anchor_value, surrogate_value))

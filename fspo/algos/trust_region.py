@@ -30,6 +30,7 @@ import torch
 from torch.nn.utils import parameters_to_vector, vector_to_parameters
 
 from fspo.algos.onpolicy import OnPolicyAgent, _critic_step
+from fspo.losses import standardised
 from fspo.buffer import Batch
 from fspo.config import TrainConfig
 from fspo.networks import (
@@ -141,10 +142,6 @@ class LocalModel(NamedTuple):
     q: float  # g^T F^-1 g, as v^T F v
     reward_k: float  # the surrogates at theta_k (for the line search)
     cost_k: float
-
-
-def standardised(adv: torch.Tensor) -> torch.Tensor:
-    return (adv - adv.mean()) / (adv.std() + 1e-8)
 
 
 class Surrogates(NamedTuple):

@@ -44,6 +44,7 @@ D_SAFES = (0.25, 0.2, 0.15)
 RADIUS = 0.15  # the robot's (the schema's default)
 GAP = 0.42  # m between obstacles and from free ones to the walls: above 2 r + gap_margin
 LIMIT_FACTOR, LIMIT_SLACK = 1.5, 50.0
+LIMIT_RULE = (LIMIT_FACTOR, LIMIT_SLACK)  # cost.limit = max(factor x cheapest, cheapest + slack)
 MIN_STEPS = 60
 MIN_VISITS = 3
 PATROL_STEPS = 800
@@ -78,7 +79,7 @@ class Rejected:
 
 def generate_task(seed: int, template: str, size: int | None = None, name: str = "",
                   attempts: int = ATTEMPTS,
-                  limit: tuple[float, float] = (LIMIT_FACTOR, LIMIT_SLACK)) -> Generated:
+                  limit: tuple[float, float] = LIMIT_RULE) -> Generated:
     """The first draw from `seed` (attempt 0, 1, ...) that passes (module docstring); `size`:
     the number of regions of a sequence or order (default drawn); `limit`: (factor, slack) of
     cost.limit = max(factor x cheapest, cheapest + slack). RuntimeError after `attempts`
@@ -272,7 +273,7 @@ def _obstacle_entry(o: Obstacle) -> dict[str, Any]:
 
 
 def settle(task: dict[str, Any], template: str,
-           limit_rule: tuple[float, float] = (LIMIT_FACTOR, LIMIT_SLACK)
+           limit_rule: tuple[float, float] = LIMIT_RULE
            ) -> tuple[str, Check] | Rejected:
     """d_safe, max_steps and cost.limit from the check (module docstring): the YAML text and
     the check of the final task, or why the draw is rejected."""
@@ -401,5 +402,5 @@ def suite(seed: int = SUITE_SEED, split: str | None = None) -> tuple[SuiteEntry,
 
 
 def generate_entry(entry: SuiteEntry,
-                   limit: tuple[float, float] = (LIMIT_FACTOR, LIMIT_SLACK)) -> Generated:
+                   limit: tuple[float, float] = LIMIT_RULE) -> Generated:
     return generate_task(entry.seed, entry.template, entry.size, name=entry.name, limit=limit)
