@@ -191,6 +191,15 @@ class TrainConfig(BaseModel):
     ent_coef: float = Field(0.0, description="entropy bonus")
     target_kl: float = Field(0.05, description="stop step-1 epochs early when E[KL(pi_k, "
                              "pi_theta)] exceeds it")
+    # A run that starts from a trained policy (FSPO and SPACE from pi_B) starts with fresh
+    # critics. critic_warmup: N fits only V^R, V^C, V^D on pi_0's own first N rollouts before
+    # any step moves pi_0, as PPO fine-tuning from a pre-trained actor does (Kernbach et al.
+    # 2026, "Actor-critic pretraining for proximal policy optimization", arXiv 2602.23804;
+    # NeMo-Aligner's PPO `critic_warmup_steps`); their env steps count in the run's budget and
+    # their episodes in its rates. Off by default: measured at 3 (issue 9, README), it did not
+    # help on 20 generated tasks (criteria met 17 -> 16, final safety -1.1 points on the mean)
+    critic_warmup: Whole = Field(0, description="rollouts at the start of a run from a trained "
+                                 "pi_0 in which only the critics learn (0: none)")
     # Steps 2 and 3, projections (eqs. 11 and 16): full-batch gradient steps from the anchor.
     proj_iters: Steps = Field(10, description="gradient steps of each projection")
     proj_lr: float = Field(3e-4, description="learning rate of the projections")

@@ -31,6 +31,11 @@ from fspo.config import TrainConfig
 from fspo.networks import Critics, Policy, gaussian_entropy, gaussian_kl, gaussian_log_prob
 
 
+# the updates.csv columns of a policy update that a critic warm-up rollout leaves empty (nan)
+WARMUP_IDLE = ("nu", "mu", "lambda", "loss_pi", "approx_kl", "proj_d_kl", "proj_c_kl", "D_hat",
+               "C_hat", "tr_case", "tr_step", "h_D")
+
+
 class DiscountedEpisodeSums:
     """Per env, the running sum_t gamma^t x_t of a signal that is known only once a rollout is
     complete (D(s_t) needs pi_k's distributions at all its states), carried across rollouts:
@@ -90,6 +95,9 @@ class OnPolicyAgent:
         self.j_d: float | None = None
         self._finals: list[tuple[int, int, np.ndarray]] = []  # (t, env, final obs)
         self._norm: tuple[torch.Tensor, torch.Tensor, float] | None = None
+        # rollouts left in which only the critics learn (cfg.critic_warmup): a run from a
+        # trained pi_0 (init_policy) only; from a fresh policy there is nothing to keep
+        self.warmup_left = cfg.critic_warmup if init_policy is not None else 0
 
     # -- the collector's side ----------------------------------------------------------------
 
@@ -197,7 +205,11 @@ class OnPolicyAgent:
         self.estimate_j(collected)
         assert self.j_c is not None and self.j_d is not None
         metrics = {"J_C": self.j_c, "J_D": self.j_d, "div_mean": float(self.rollout.div.mean())}
-        metrics.update(self.improve(batch))
+        if self.warmup_left > 0:
+            self.warmup_left -= 1
+            metrics.update(self.warm_up_critics(batch))
+        else:
+            metrics.update(self.improve(batch))
         if snapshot is not None:  # this update's D-hat used the old anchor, the next one's
             assert self.baseline is not None
             self.baseline.load_state_dict(snapshot)
@@ -209,6 +221,21 @@ class OnPolicyAgent:
                 metrics["rollbacks"] = float(self.ratchet.rollbacks)
                 metrics["trust"] = self.ratchet.trust
         return metrics
+
+    def warm_up_critics(self, batch: Batch) -> dict[str, float]:
+        """One rollout of cfg.critic_warmup: the critics' epochs of step 1 on the batch, and
+        nothing else (pi_k, its optimiser and the multipliers are left as they are)."""
+        cfg, size = self.cfg, batch.obs.shape[0]
+        minibatch = size // cfg.num_minibatches
+        loss_v, steps = 0.0, 0
+        for _ in range(cfg.update_epochs):
+            order = torch.randperm(size)
+            for start in range(0, size, minibatch):
+                loss_v += _critic_step(self, batch, order[start:start + minibatch])
+                steps += 1
+        idle = dict.fromkeys(WARMUP_IDLE, float("nan"))
+        return {**idle, **self.multipliers(), "loss_v": loss_v / max(steps, 1),
+                "entropy": float(gaussian_entropy(batch.log_std).mean())}
 
     def roll_back(self) -> None:
         """The ratchet's guard (fspo.anchor): pi_k, which has lost the task, becomes the anchor
@@ -254,6 +281,7 @@ class OnPolicyAgent:
             "j_d": self.j_d,
             "div_running": list(self.div_sums.running),
             "anchor": None if self.ratchet is None else self.ratchet.state_dict(),
+            "warmup_left": self.warmup_left,
         }
 
     def load_state_dict(self, state: dict[str, Any]) -> None:
@@ -266,6 +294,7 @@ class OnPolicyAgent:
         if state.get("baseline") is not None and self.baseline is not None:
             self.baseline.load_state_dict(state["baseline"])
         self.j_c, self.j_d = state["j_c"], state["j_d"]
+        self.warmup_left = int(state.get("warmup_left", 0))  # none in a run recorded before
         if self.ratchet is not None and state.get("anchor") is not None:
             self.ratchet.load_state_dict(state["anchor"])
         running = state.get("div_running") or state.get("acc", {}).get("disc_div")
