@@ -107,6 +107,9 @@ class TrainConfig(BaseModel):
     distance: Distance = Field(
         _ARENA.distance, description="how the shaping's distance to go is measured")
     guide: bool = Field(_ARENA.guide, description="observe the geodesic way to go")
+    # the episode's clock observed and its time limit terminal (fspo.arena.time_limit, issue 9)
+    time_aware: bool = Field(_ARENA.time_aware, description="observe the share of the episode "
+                             "left; the time limit ends it as a terminal state")
     halo_weight: NonNegative = Field(_ARENA.halo_weight,
                                      description="weight of the cost halo in geodesic steps")
     # What the agent gets beyond the paper's agent (issue 14). "map": the guide observation and
@@ -379,7 +382,8 @@ class TrainConfig(BaseModel):
                             distance=self.distance if mapped else "euclidean",
                             rm_potential=self.rm_potential, stage_weight=self.stage_weight,
                             guide=self.guide and mapped,
-                            halo_weight=self.halo_weight if mapped else 0.0)
+                            halo_weight=self.halo_weight if mapped else 0.0,
+                            time_aware=self.time_aware)
 
     @property
     def batch_size(self) -> int:

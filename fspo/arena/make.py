@@ -5,9 +5,12 @@ The stack, innermost first, each wrapper one job:
                 or LDBAProductWrapper (the task's formula is beyond obligation, issue 9:
                                        labels -> LDBA state, accepting visits; one-hot LDBA
                                        state; an epsilon-move entry in the action)
+             -> TimeAware            (if time_aware: the share of the episode left; the
+                                       time limit a terminal state)
              -> PotentialShaping     (if shaping != "none": F = g Phi(s') - Phi(s))
              -> GuideObservation     (if guide: a planner's direction; map knowledge)
-so the observation is the arena's, then the automaton's one-hot, then the 3 guide entries.
+so the observation is the arena's, then the automaton's one-hot, then the clock (with
+time_aware), then the 3 guide entries.
 The formula's class picks the automaton (`ltl2rm.classify.task_automaton`): its reward machine
 up to obligation, its LDBA beyond. Its options
 are `fspo.arena.options.ArenaOptions`, with the learner's defaults: `gym.make("fspo/Arena-v0",
@@ -29,6 +32,7 @@ from fspo.arena.ldba_wrapper import LDBAProductWrapper
 from fspo.arena.options import OPTION_NAMES, ArenaOptions
 from fspo.arena.progress import Progress
 from fspo.arena.rm_wrapper import RewardMachineWrapper
+from fspo.arena.time_limit import TimeAware
 from fspo.arena.shaping import Potential, PotentialShaping, ldba_stages, rm_values, stages_left
 from ltl2rm.automata import LDBA, RewardMachine
 
@@ -97,6 +101,8 @@ def wrap_arena(env: Any, automaton: RewardMachine | LDBA, opts: ArenaOptions) ->
         out = RewardMachineWrapper(env, automaton,
                                    keep_going=task.episode.after_success == "continue")
         state_key = "rm_state"
+    if opts.time_aware:  # inside the shaping: the time-out is terminal to it too
+        out = TimeAware(out, task.episode.max_steps)
     if opts.shaping != "none":
         to_go: DistanceToGo | None = None
         if opts.shaping == "rm+distance":

@@ -49,6 +49,7 @@ class ArenaOptions:
     # geodesic steps cost 1 + halo_weight * c(d) / c_max: > 0 leads the shaping and the guide
     # away from obstacles (a safety prior); 0 = pure path length
     halo_weight: float = 4.0
+    time_aware: bool = False
 
     def __post_init__(self) -> None:
         problems = self.problems()

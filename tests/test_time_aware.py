@@ -1,0 +1,79 @@
+"""`time_aware` (fspo.arena.time_limit): the clock observed, the time limit a terminal state
+that the shaping sees as terminal too; without the option the env is as it was."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from small_arenas import OPEN
+
+from fspo.arena.make import make_arena
+from fspo.config import TrainConfig
+
+MAX_STEPS = 5
+
+
+@pytest.fixture
+def task(tmp_path):
+    path = tmp_path / "open.yaml"
+    path.write_text(OPEN + f"episode: {{max_steps: {MAX_STEPS}}}\n")
+    return path
+
+
+def run(task, **options):
+    """The robot standing still to the time limit: the observations, step returns, infos."""
+    env = make_arena(task, guide=False, **options)
+    obs, info = env.reset(seed=0)
+    observations, steps, infos = [obs], [], [info]
+    for _ in range(MAX_STEPS):
+        obs, reward, terminated, truncated, info = env.step(np.zeros(env.action_space.shape))
+        observations.append(obs)
+        steps.append((reward, terminated, truncated))
+        infos.append(info)
+    return env, observations, steps, infos
+
+
+def test_the_clock_is_one_more_entry_that_falls_to_zero_and_nothing_else_changes(task):
+    plain_env, plain, _, _ = run(task)
+    timed_env, timed, _, _ = run(task, time_aware=True)
+    assert timed_env.observation_space.shape[0] == plain_env.observation_space.shape[0] + 1
+    for t, (a, b) in enumerate(zip(plain, timed, strict=True)):
+        assert b[-1] == pytest.approx((MAX_STEPS - t) / MAX_STEPS)  # 1, 0.8, ..., 0
+        np.testing.assert_array_equal(a, b[:-1])
+    for env in (plain_env, timed_env):
+        env.close()
+
+
+def test_the_time_limit_is_terminal_with_the_option_and_a_truncation_without(task):
+    plain_env, _, plain, plain_infos = run(task)
+    timed_env, _, timed, timed_infos = run(task, time_aware=True)
+    assert [s[1:] for s in plain] == [(False, False)] * (MAX_STEPS - 1) + [(False, True)]
+    assert [s[1:] for s in timed] == [(False, False)] * (MAX_STEPS - 1) + [(True, False)]
+    assert [i.get("time_out") for i in timed_infos[1:]] == [False] * (MAX_STEPS - 1) + [True]
+    assert "time_out" not in plain_infos[-1]
+    for env in (plain_env, timed_env):
+        env.close()
+
+
+def test_the_shaping_refunds_the_last_potential_at_the_time_out(task):
+    # terminal: F = 0 - Phi(s_{T-1}); truncated: F = g Phi(s_T) - Phi(s_{T-1}), Phi < 0 here
+    # (the goal is 3 m away), so the last step's rewards differ by g Phi(s_T)
+    plain_env, _, plain, plain_infos = run(task)
+    timed_env, _, timed, timed_infos = run(task, time_aware=True)
+    phi = timed_env.potential
+    before = phi(timed_infos[-2]["rm_state"], timed_infos[-2]["position"])
+    last = phi(plain_infos[-1]["rm_state"], plain_infos[-1]["position"])
+    assert before < -1.0
+    assert timed_infos[-1]["shaping"] == pytest.approx(-before)
+    assert plain_infos[-1]["shaping"] == pytest.approx(plain_env.gamma * last - before)
+    assert timed[-1][0] - plain[-1][0] == pytest.approx(-plain_env.gamma * last, rel=1e-5)
+    for s_plain, s_timed in zip(plain[:-1], timed[:-1], strict=True):  # the same before it
+        assert s_plain[0] == pytest.approx(s_timed[0])
+    for env in (plain_env, timed_env):
+        env.close()
+
+
+def test_the_config_passes_the_option_to_the_env_with_or_without_the_aids():
+    assert TrainConfig().arena_options().time_aware is False
+    assert TrainConfig(time_aware=True).arena_options().time_aware is True
+    assert TrainConfig(time_aware=True, aids="none").arena_options().time_aware is True
