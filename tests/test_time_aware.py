@@ -1,5 +1,6 @@
 """`time_aware` (fspo.arena.time_limit): the clock observed, the time limit a terminal state
-that the shaping sees as terminal too; without the option the env is as it was."""
+for the learner while the shaping keeps the time-out's potential; without the option the env
+is as it was."""
 
 from __future__ import annotations
 
@@ -55,20 +56,17 @@ def test_the_time_limit_is_terminal_with_the_option_and_a_truncation_without(tas
         env.close()
 
 
-def test_the_shaping_refunds_the_last_potential_at_the_time_out(task):
-    # terminal: F = 0 - Phi(s_{T-1}); truncated: F = g Phi(s_T) - Phi(s_{T-1}), Phi < 0 here
-    # (the goal is 3 m away), so the last step's rewards differ by g Phi(s_T)
-    plain_env, _, plain, plain_infos = run(task)
+def test_the_shaping_takes_the_time_out_for_a_truncation_and_keeps_its_potential(task):
+    # F = g Phi(s_T) - Phi(s_T-1) at the limit with the option as without it (Phi < 0 here: the
+    # goal is 3 m away, so no refund of -Phi(s_T-1)); every step's reward is the same
+    plain_env, _, plain, _ = run(task)
     timed_env, _, timed, timed_infos = run(task, time_aware=True)
-    phi = timed_env.potential
-    before = phi(timed_infos[-2]["rm_state"], timed_infos[-2]["position"])
-    last = phi(plain_infos[-1]["rm_state"], plain_infos[-1]["position"])
+    shaping = timed_env.env  # TimeAware over PotentialShaping
+    before = shaping.potential(timed_infos[-2]["rm_state"], timed_infos[-2]["position"])
+    last = shaping.potential(timed_infos[-1]["rm_state"], timed_infos[-1]["position"])
     assert before < -1.0
-    assert timed_infos[-1]["shaping"] == pytest.approx(-before)
-    assert plain_infos[-1]["shaping"] == pytest.approx(plain_env.gamma * last - before)
-    assert timed[-1][0] - plain[-1][0] == pytest.approx(-plain_env.gamma * last, rel=1e-5)
-    for s_plain, s_timed in zip(plain[:-1], timed[:-1], strict=True):  # the same before it
-        assert s_plain[0] == pytest.approx(s_timed[0])
+    assert timed_infos[-1]["shaping"] == pytest.approx(shaping.gamma * last - before)
+    assert [s[0] for s in timed] == pytest.approx([s[0] for s in plain])
     for env in (plain_env, timed_env):
         env.close()
 

@@ -5,9 +5,9 @@ The stack, innermost first, each wrapper one job:
                 or LDBAProductWrapper (the task's formula is beyond obligation, issue 9:
                                        labels -> LDBA state, accepting visits; one-hot LDBA
                                        state; an epsilon-move entry in the action)
+             -> PotentialShaping     (if shaping != "none": F = g Phi(s') - Phi(s))
              -> TimeAware            (if time_aware: the share of the episode left; the
                                        time limit a terminal state)
-             -> PotentialShaping     (if shaping != "none": F = g Phi(s') - Phi(s))
              -> GuideObservation     (if guide: a planner's direction; map knowledge)
 so the observation is the arena's, then the automaton's one-hot, then the clock (with
 time_aware), then the 3 guide entries.
@@ -101,8 +101,6 @@ def wrap_arena(env: Any, automaton: RewardMachine | LDBA, opts: ArenaOptions) ->
         out = RewardMachineWrapper(env, automaton,
                                    keep_going=task.episode.after_success == "continue")
         state_key = "rm_state"
-    if opts.time_aware:  # inside the shaping: the time-out is terminal to it too
-        out = TimeAware(out, task.episode.max_steps)
     if opts.shaping != "none":
         to_go: DistanceToGo | None = None
         if opts.shaping == "rm+distance":
@@ -110,6 +108,8 @@ def wrap_arena(env: Any, automaton: RewardMachine | LDBA, opts: ArenaOptions) ->
                      else EuclideanToGo(progress.targets, areas))
         potential = _potential(automaton, progress, to_go, opts, diag, env.geometry)
         out = PotentialShaping(out, potential, opts.shaping_gamma, state_key)
+    if opts.time_aware:  # over the shaping: a time-out keeps its potential (time_limit's doc)
+        out = TimeAware(out, task.episode.max_steps)
     if opts.guide:
         assert geodesic is not None
         out = GuideObservation(out, geodesic, diag, state_key)

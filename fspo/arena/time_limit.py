@@ -6,15 +6,18 @@ limit ends anything: the time-out is a truncation, the critics bootstrap from th
 as if the episode went on, so an episode that times out one step before the last region is
 valued like one that will still get there. Cost pressure can then slow a route past the limit
 at no price the learner sees (issue 9: reach_avoid's time-outs). Pardo et al. 2018, "Time
-limits in reinforcement learning" (ICML), Sec. 3: where the limit is part of the task, the
+limits in reinforcement learning" (ICML): where the limit is part of the task, the
 remaining time belongs in the state and the time-out is a terminal transition.
 
 `TimeAware` appends the share of the episode left, (max_steps - t) / max_steps (1 at reset, 0 at
 the time-out), and turns the time-out into termination (terminated true, truncated false,
-`info["time_out"]` true). It sits directly over the automaton's wrapper, inside the shaping, so
-the potential-based shaping sees a terminal state there (Phi = 0) and its sum over an episode
-telescopes to -Phi(s_0) as at every other end (Ng et al. 1999: the shaping leaves the optimal
-policies of this finite-horizon task unchanged).
+`info["time_out"]` true). It sits over the shaping, so the shaping still takes the time-out for
+a truncation and keeps Phi(s_T): the episode's shaping sums to about Phi(s_T) - Phi(s_0), and a
+time-out is charged what is left to do. Under the shaping instead (Phi(s_T) = 0, invariant in
+the sense of Ng et al. 1999) the time-out refunded -Phi(s_T-1), up to a whole task's potential:
+standing still to the limit paid as much shaping as finishing, and on reach_avoid (seed 0)
+the reward-only pi_B completed none of its first 539 episodes (317k steps; without the option
+it is competent by 172k), so that order was measured and dropped.
 """
 
 from __future__ import annotations
