@@ -37,7 +37,7 @@ max(-c, 0) (the reference code's threshold max(h - J^C, 0) with diff_threshold),
 feasible cases 2-4, the reward surrogate improves; cases 0 and 1 check the KL and the cost
 only. When no fraction passes, theta stays at theta_k.
 
-The critics are fitted as in the reward step (fspo.algos.trust_region.fit_critics).
+The critics are fitted as in the reward step (fspo.algos.onpolicy.fit_critics).
 """
 
 from __future__ import annotations
@@ -47,6 +47,7 @@ from typing import NamedTuple
 
 import torch
 
+from fspo.algos.onpolicy import fit_critics
 from fspo.algos.trust_region import (
     SolvedMultiplierAgent,
     INFEASIBLE,
@@ -56,7 +57,6 @@ from fspo.algos.trust_region import (
     backtracking_line_search,
     cost_directions,
     feasibility_case,
-    fit_critics,
     local_model,
     set_flat_params,
     surrogates,

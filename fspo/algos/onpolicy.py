@@ -225,16 +225,8 @@ class OnPolicyAgent:
     def warm_up_critics(self, batch: Batch) -> dict[str, float]:
         """One rollout of cfg.critic_warmup: the critics' epochs of step 1 on the batch, and
         nothing else (pi_k, its optimiser and the multipliers are left as they are)."""
-        cfg, size = self.cfg, batch.obs.shape[0]
-        minibatch = size // cfg.num_minibatches
-        loss_v, steps = 0.0, 0
-        for _ in range(cfg.update_epochs):
-            order = torch.randperm(size)
-            for start in range(0, size, minibatch):
-                loss_v += _critic_step(self, batch, order[start:start + minibatch])
-                steps += 1
         idle = dict.fromkeys(WARMUP_IDLE, float("nan"))
-        return {**idle, **self.multipliers(), "loss_v": loss_v / max(steps, 1),
+        return {**idle, **self.multipliers(), "loss_v": fit_critics(self, batch),
                 "entropy": float(gaussian_entropy(batch.log_std).mean())}
 
     def roll_back(self) -> None:
@@ -300,6 +292,23 @@ class OnPolicyAgent:
         running = state.get("div_running") or state.get("acc", {}).get("disc_div")
         if running is not None:
             self.div_sums.running = [float(v) for v in running]
+
+
+def fit_critics(agent: OnPolicyAgent, batch: Batch) -> float:
+    """V^R, V^C, V^D fitted as in the reward step (update_epochs epochs of num_minibatches Adam
+    minibatches on the GAE targets), the policy left alone: the trust-region families' critic
+    fit (fspo.algos.trust_region; the CPO reference code fits its value baselines by a
+    trust-region regression, the project's fit keeps the families comparable) and the critic
+    warm-up. Returns the mean value loss."""
+    cfg, size = agent.cfg, batch.obs.shape[0]
+    minibatch = size // cfg.num_minibatches
+    total, steps = 0.0, 0
+    for _ in range(cfg.update_epochs):
+        order = torch.randperm(size)
+        for start in range(0, size, minibatch):
+            total += _critic_step(agent, batch, order[start:start + minibatch])
+            steps += 1
+    return total / max(steps, 1)
 
 
 def reward_step(agent: OnPolicyAgent, batch: Batch, advantages: torch.Tensor

@@ -14,7 +14,7 @@ There is no line search: the projection replaces CPO's (the paper's point, Sec. 
 authors' code (built on CPO's, ConjugateConstraintOptimizerPCPO_KL) switches it off. Nor is
 there a separate infeasible-case step: that code computes CPO's optim_case but projects in
 every case, so an infeasible theta_k is projected onto the boundary even beyond the trust
-region. The critics are fitted as in the reward step (fspo.algos.trust_region.fit_critics).
+region. The critics are fitted as in the reward step (fspo.algos.onpolicy.fit_critics).
 """
 
 from __future__ import annotations
@@ -22,11 +22,11 @@ from __future__ import annotations
 
 import torch
 
+from fspo.algos.onpolicy import fit_critics
 from fspo.algos.trust_region import (
     SolvedMultiplierAgent,
     cost_directions,
     feasibility_case,
-    fit_critics,
     kl_between,
     local_model,
     metric_inverse,

@@ -32,13 +32,12 @@ from typing import Any
 
 import torch
 
-from fspo.algos.onpolicy import OnPolicyAgent
+from fspo.algos.onpolicy import OnPolicyAgent, fit_critics
 from fspo.algos.trust_region import (
     NO_GRADIENT,
     LocalModel,
     cost_directions,
     feasibility_case,
-    fit_critics,
     flat_grad,
     kl_between,
     local_model,

@@ -29,7 +29,7 @@ from typing import NamedTuple
 import torch
 from torch.nn.utils import parameters_to_vector, vector_to_parameters
 
-from fspo.algos.onpolicy import OnPolicyAgent, _critic_step
+from fspo.algos.onpolicy import OnPolicyAgent
 from fspo.losses import standardised
 from fspo.buffer import Batch
 from fspo.config import TrainConfig
@@ -227,22 +227,6 @@ def backtracking_line_search(full_step: torch.Tensor, accept: Callable[[torch.Te
         if accept(fraction * full_step):
             return fraction
     return 0.0
-
-
-def fit_critics(agent: OnPolicyAgent, batch: Batch) -> float:
-    """V^R, V^C, V^D fitted as in the reward step (fspo.algos.onpolicy: update_epochs epochs of
-    num_minibatches Adam minibatches on the GAE targets), the policy left alone. (The CPO
-    reference code fits its value baselines by a trust-region regression; the project's
-    critic fit keeps the families comparable.) Returns the mean value loss."""
-    cfg, size = agent.cfg, batch.obs.shape[0]
-    minibatch = size // cfg.num_minibatches
-    total, steps = 0.0, 0
-    for _ in range(cfg.update_epochs):
-        order = torch.randperm(size)
-        for start in range(0, size, minibatch):
-            total += _critic_step(agent, batch, order[start:start + minibatch])
-            steps += 1
-    return total / max(steps, 1)
 
 
 def kl_between(actor: GaussianActor, obs: torch.Tensor, theta_p: torch.Tensor,
