@@ -17,6 +17,7 @@ steps up to the shortest seed's end.
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -96,6 +97,29 @@ PANELS = (
 )
 
 
+# a panel whose highest curve peaks more than SPREAD times above the median curve's peak is
+# drawn on a symmetric log scale, linear up to that median: SPACE's multipliers, solved per
+# update, reach the hundreds where FSPO's climb to ~10, and a linear scale flattened the others
+SPREAD = 30.0
+
+
+def scale_for_spread(ax: Any) -> str:
+    """Set and return the y scale of a panel: "symlog" where its curves' peaks spread over more
+    than SPREAD x their median, else "linear" (vertical marker lines are not curves)."""
+    peaks = []
+    for line in ax.get_lines():
+        x, y = np.asarray(line.get_xdata(), float), np.asarray(line.get_ydata(), float)
+        if len(y) == 0 or (len(x) == 2 and x[0] == x[1]) or not np.isfinite(y).any():
+            continue
+        peaks.append(float(np.nanmax(np.abs(y))))
+    if len(peaks) >= 2:
+        median = float(np.median(peaks))
+        if median > 0 and max(peaks) > SPREAD * median:
+            ax.set_yscale("symlog", linthresh=median)
+            return "symlog"
+    return "linear"
+
+
 def plot_runs(run_dirs: list[Path], out: Path, window: int = 50) -> Path:
     """Runs as lines, sweep directories (any directory that is not a run) as bands."""
     import matplotlib
@@ -121,6 +145,8 @@ def plot_runs(run_dirs: list[Path], out: Path, window: int = 50) -> Path:
         draw_band(axes, group, f"C{k % 10}", window)
     axes[0, 2].text(0.01, 0.02, "solid: safety, dashed: completion", transform=axes[0, 2].transAxes,
                     fontsize=8)
+    for ax in (axes[0, 1], axes[1, 0], axes[1, 1], axes[1, 2]):  # costs and multipliers
+        scale_for_spread(ax)
     for ax in (axes[0, 0], axes[1, 0]):
         if ax.get_legend_handles_labels()[1]:
             ax.legend(fontsize=7)

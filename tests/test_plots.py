@@ -46,3 +46,24 @@ def test_a_baseline_without_episodes_yet(tmp_path: Path) -> None:
     ep, _, switch = with_baseline(run)
     assert switch == 12.0 and ep["global_step"] == [17] and ep["return"] == [-3]
     assert plot_runs([run], tmp_path / "f.png").read_bytes()[:4] == b"\x89PNG"
+
+
+def test_a_panel_whose_curves_spread_over_orders_of_magnitude_goes_symlog() -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from fspo.plots import SPREAD, scale_for_spread
+
+    fig, (spread, close, alone) = plt.subplots(1, 3)
+    for peak in (2.0, 3.0, 2.5 * SPREAD * 2.0):  # the third peaks far above the median (3)
+        spread.plot([0, 1, 2], [0, peak, 1])
+    spread.axvline(1.0)  # a phase marker: not a curve
+    for peak in (2.0, 3.0, 4.0):
+        close.plot([0, 1], [0, peak])
+    alone.plot([0, 1], [0, 1000.0])
+    assert scale_for_spread(spread) == "symlog" and spread.get_yscale() == "symlog"
+    assert scale_for_spread(close) == "linear" and close.get_yscale() == "linear"
+    assert scale_for_spread(alone) == "linear"  # one curve: nothing to compare
+    plt.close(fig)
