@@ -78,9 +78,9 @@ def test_a_fresh_pi0_and_the_baseline_itself_have_no_warm_up(tmp_path):
     fresh = Trainer(toy_config(algo="fspo_m", critic_warmup=3), tmp_path / "fresh", log=quiet,
                     baseline=copy.deepcopy(base.agent.policy))  # pi0: fresh (no init_policy)
     assert fresh.agent.warmup_left == 0
-    assert Trainer(toy_config(algo="ppo", critic_warmup=3), tmp_path / "ppo",
-                   log=quiet).agent.warmup_left == 0
-    for t in (base, tr, fresh):
+    ppo = Trainer(toy_config(algo="ppo", critic_warmup=3), tmp_path / "ppo", log=quiet)
+    assert ppo.agent.warmup_left == 0
+    for t in (base, tr, fresh, ppo):
         t.envs.close()
 
 

@@ -67,3 +67,11 @@ def test_a_panel_whose_curves_spread_over_orders_of_magnitude_goes_symlog() -> N
     assert scale_for_spread(close) == "linear" and close.get_yscale() == "linear"
     assert scale_for_spread(alone) == "linear"  # one curve: nothing to compare
     plt.close(fig)
+    # peaks 2, 3, 80: 80 < 30 x 3, linear; counted as a curve of peak 1, the marker would make
+    # the median 2.5 and 80 > 30 x 2.5 symlog
+    fig, marked = plt.subplots()
+    for peak in (2.0, 3.0, 80.0):
+        marked.plot([0, 1], [0, peak])
+    marked.axvline(0.5)
+    assert scale_for_spread(marked) == "linear"
+    plt.close(fig)
