@@ -276,6 +276,11 @@ class TrainConfig(BaseModel):
     # inputs, and its Fig. 6 shows the divergence high at the beginning, then falling)
     pi0: Literal["baseline", "fresh"] = Field("baseline", description="FSPO/SPACE's initial "
                                               "policy: a copy of pi_B, or a fresh one")
+    # pi_0's exploration noise (issue 9): pi_B's std times pi0_std, the mean unchanged, so
+    # FSPO's first episodes sample closer to pi_B's mean action (which `fspo eval` runs) than
+    # pi_B's own exploration did; step 1 learns the std on from there. null: pi_B's std
+    pi0_std: float | None = Field(None, gt=0, description="pi_0's std as a multiple of "
+                                  "pi_B's (null: pi_B's own)")
     # Step 2's anchor (issue 14, fspo.anchor): "fixed" = pi_B throughout (Algorithm 1);
     # "ratchet" = pi_B moves on to pi_k where the last anchor_window episodes are at least as
     # complete (within anchor_tolerance of the best record) and further under (or as far

@@ -53,6 +53,19 @@ class GaussianActor(nn.Module):
         else:
             self.log_std = nn.Parameter(torch.full((act_dim,), float(init_log_std)))
 
+    @torch.no_grad()
+    def scale_std(self, factor: float) -> None:
+        """Multiply the std by `factor` in every state: log std + log(factor), on the free
+        vector or on the std head's output bias (the clamp to [LOG_STD_MIN, LOG_STD_MAX]
+        still applies in `forward`)."""
+        shift = math.log(factor)
+        if self.state_dependent_std:
+            last = self.log_std_net[-1]
+            assert isinstance(last, nn.Linear)
+            last.bias.add_(shift)
+        else:
+            self.log_std.add_(shift)
+
     def forward(self, obs: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         """(mean, log_std), both shaped (batch, act_dim)."""
         mean = self.mean_net(obs)

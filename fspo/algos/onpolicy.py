@@ -76,6 +76,8 @@ class OnPolicyAgent:
                              cfg.init_log_std)
         if init_policy is not None:  # pi_0 = pi_B (Sec. III-A): same weights, same normaliser
             self.policy.load_state_dict(init_policy.state_dict())
+            if cfg.pi0_std is not None:  # a quieter (or noisier) pi_0 than pi_B, same mean
+                self.policy.actor.scale_std(cfg.pi0_std)
         self.critics = Critics(obs_dim, cfg.hidden)
         self.actor_opt = torch.optim.Adam(self.policy.actor.parameters(), lr=cfg.lr, eps=1e-5)
         self.critic_opt = torch.optim.Adam(self.critics.parameters(), lr=cfg.critic_lr, eps=1e-5)
