@@ -60,7 +60,8 @@ class EpisodeStats:
     def load_state_dict(self, state: dict[str, Any]) -> None:
         self.recent.clear()
         # checkpoints before issue 9 kept (success, safe) only
-        self.recent.extend((bool(r[0]), bool(r[1]), *(list(r[2:4]) or [0, 1]))
-                           for r in state["recent"])
+        for r in state["recent"]:
+            visits, length = (r[2], r[3]) if len(r) >= 4 else (0, 1)
+            self.recent.append((bool(r[0]), bool(r[1]), int(visits), int(length)))
         self.episodes = int(state["episodes"])
         self.all_success, self.all_safe = int(state["all_success"]), int(state["all_safe"])
