@@ -10,7 +10,8 @@ import math
 import pytest
 import torch
 from test_checkpoint import full_and_resumed, quiet
-from test_trainer import collect_and_update, toy_config
+from test_critic_warmup import pi_b_and_run
+from test_trainer import toy_config
 
 from fspo.networks import GaussianActor
 from fspo.runs import load_checkpoint
@@ -31,15 +32,6 @@ def test_scale_std_multiplies_the_std_and_keeps_the_mean(state_dependent):
     # std 0.25x in every state: log std down by log 4 (about 1.386), state by state
     assert torch.allclose(torch.exp(log_std1), 0.25 * torch.exp(log_std0), atol=1e-6)
     assert torch.allclose(log_std0 - log_std1, torch.full_like(log_std0, math.log(4)))
-
-
-def pi_b_and_run(tmp_path, **kw) -> tuple[Trainer, Trainer]:
-    base = Trainer(toy_config(algo="ppo", total_steps=128), tmp_path / "b", log=quiet)
-    collect_and_update(base)
-    pi_b = base.agent.policy
-    tr = Trainer(toy_config(algo="fspo_m", **kw), tmp_path / "run", log=quiet,
-                 baseline=copy.deepcopy(pi_b), init_policy=copy.deepcopy(pi_b))
-    return base, tr
 
 
 def test_pi0_has_pi_bs_mean_and_a_scaled_std_and_pi_b_keeps_its_own(tmp_path):
