@@ -217,6 +217,9 @@ class TrainConfig(BaseModel):
     # (an expected-cost limit is otherwise met by giving up some episodes: README, issue 9)
     proj_keep_reward: bool = Field(True, description="step 3 takes no step that lowers the "
                                    "reward surrogate to first order (gradient surgery)")
+    # Off by default: at 8 it lifted reach_avoid (six seeds, final completion 87.8 -> 92.5% on
+    # the mean) but spent the cost limit on the tight draw (limit held on 6 -> 4 of 12 tasks;
+    # tight-10's eval safety 100 -> 0%): README, issue 9
     proj_backtracks: Whole | None = Field(None, description="with proj_keep_reward, halvings of "
                                           "step 3's displacement until the reward surrogate "
                                           "is back at its value at step 3's start (then "
@@ -278,7 +281,9 @@ class TrainConfig(BaseModel):
                                               "policy: a copy of pi_B, or a fresh one")
     # pi_0's exploration noise (issue 9): pi_B's std times pi0_std, the mean unchanged, so
     # FSPO's first episodes sample closer to pi_B's mean action (which `fspo eval` runs) than
-    # pi_B's own exploration did; step 1 learns the std on from there. null: pi_B's std
+    # pi_B's own exploration did; step 1 learns the std on from there. null: pi_B's std. Off by
+    # default: measured at 0.5 on reach_avoid seeds 0-2 (README, issue 9), completion fell
+    # 91.4 -> 86.6% on the mean (seed 1 94.2 -> 77.6%)
     pi0_std: float | None = Field(None, gt=0, description="pi_0's std as a multiple of "
                                   "pi_B's (null: pi_B's own)")
     # Step 2's anchor (issue 14, fspo.anchor): "fixed" = pi_B throughout (Algorithm 1);
