@@ -15,7 +15,8 @@ demo: $(BIN)/fspo
 	$(BIN)/fspo train tasks/delivery.yaml
 
 test: $(BIN)/fspo
-	$(BIN)/python -m pytest -q
+	$(BIN)/python -m pytest -q -n auto --dist load --maxschedchunk 2 -m 'not alone'
+	$(BIN)/python -m pytest -q -m alone
 
 lint: $(BIN)/fspo
 	$(BIN)/ruff check ltl2rm fspo cli tests bench

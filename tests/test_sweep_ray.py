@@ -25,7 +25,10 @@ from fspo.sweep import run_sweep  # noqa: E402
 from fspo.sweepfile import load_sweep  # noqa: E402
 from fspo.table import build_table  # noqa: E402
 
-pytestmark = pytest.mark.slow
+# alone: Ray gets the machine's 2 CPUs and the kill is timed against a trial's checkpoints;
+# beside another worker's training (pytest-xdist) the kill once came after every Ray process
+# of the sweep had gone, so `make test` runs this module after the rest
+pytestmark = [pytest.mark.slow, pytest.mark.alone]
 ROOT = Path(__file__).resolve().parents[1]
 # extend_factor 1: these tiny runs violate case1's limit, and past --steps they would train on
 # to 3x (fspo.budget, whose resume is tested in test_train_check); the subject here is the sweep
