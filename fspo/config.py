@@ -83,6 +83,7 @@ Steps = Annotated[Whole, Field(ge=0)]
 NonNegative = Annotated[float, Field(ge=0)]
 Discount = Annotated[float, Field(gt=0, lt=1)]
 Width = Annotated[int, Field(gt=0)]
+Share = Annotated[float, Field(gt=0, le=1)]
 
 
 class TrainConfig(BaseModel):
@@ -224,6 +225,19 @@ class TrainConfig(BaseModel):
                                           "step 3's displacement until the reward surrogate "
                                           "is back at its value at step 3's start (then "
                                           "undone); null: first order only, no line search")
+    # A step-wise limit for step 3 (issue 9): reach_avoid's pi_B costs ~8x h_C, and a step 3
+    # that aims at h_C itself takes its whole KL bound every update until the task breaks
+    # (seed 3 parked at the start after 4 updates). With a share f, each update's C-hat aims at
+    # J_C - f (J_C - h_C) while J_C exceeds h_C, so one update is asked to remove only that
+    # share of the excess (fspo.algos.fspo.step_limit); the multiplier's rule still sees h_C.
+    proj_cost_cut: Share | None = Field(None, description="share of the excess J_C - h_C that "
+                                        "step 3 aims to remove in one update (null: all of it, "
+                                        "C-hat aims at h_C as in eq. 17)")
+    # eqs. 12 and 17 with A - mean(A) (fspo.algos.fspo.centred): at pi_k the surrogate is then
+    # J - h; uncentred, the critic's mean error times 1/(1 - gamma) = 100 kept C-hat positive
+    # on reach_avoid (seed 3) after the cost had fallen to a tenth of the limit (issue 9)
+    surrogate_centred: bool = Field(False, description="D-hat and C-hat with their advantages "
+                                    "centred over the batch")
     beta: float = Field(1.0, description="eq. 12 trust coefficient beta_k")
     eta: float = Field(1.0, description="eq. 17 trust coefficient eta_k")
     h_d: float = Field(100.0, description="divergence limit h^D (discounted episode sum of D)")

@@ -34,13 +34,24 @@ def likelihood_ratio(batch: Batch, mean: torch.Tensor, log_std: torch.Tensor) ->
     return torch.exp(gaussian_log_prob(mean, log_std, batch.actions) - batch.logp)
 
 
-def cost_surrogate(batch: Batch, j_c: float, eta: float, h_c: float, gamma: float) -> Surrogate:
+def centred(adv: torch.Tensor, centre: bool) -> torch.Tensor:
+    """A - mean(A) where `centre` (TrainConfig.surrogate_centred), else A. E[A] under pi_k is 0
+    in theory, and its sample mean, multiplied by 1/(1 - gamma) in eqs. 12 and 17, is then
+    only the critic's error: centred, the surrogate at pi_k is J - h, as eq. 17 means it to be
+    (the cost advantages of CPO and PCPO here are centred the same way, fspo.algos.trust_region,
+    after Achiam et al.'s implementation in OpenAI's safety-starter-agents)."""
+    return adv - adv.mean() if centre else adv
+
+
+def cost_surrogate(batch: Batch, j_c: float, eta: float, h_c: float, gamma: float,
+                   centre: bool = False) -> Surrogate:
     """C-hat of eq. 17 as a function of pi_theta (all in the cost critic's unit)."""
+    adv = centred(batch.adv_c, centre)
 
     def c_hat(mean: torch.Tensor, log_std: torch.Tensor) -> torch.Tensor:
         ratio = likelihood_ratio(batch, mean, log_std)
         kl_old = gaussian_kl(batch.mean, batch.log_std, mean, log_std)
-        return losses.constraint_surrogate(j_c, ratio, batch.adv_c, kl_old, eta, h_c, gamma)
+        return losses.constraint_surrogate(j_c, ratio, adv, kl_old, eta, h_c, gamma)
 
     return c_hat
 
@@ -59,18 +70,27 @@ def reward_surrogate(batch: Batch) -> Surrogate:
 
 def divergence_surrogate(batch: Batch, pi_b: tuple[torch.Tensor, torch.Tensor],
                          div_old: torch.Tensor, scale: float, j_d: float, beta: float,
-                         h_d: float, gamma: float) -> Surrogate:
+                         h_d: float, gamma: float, centre: bool = False) -> Surrogate:
     """D-hat of eq. 12 as a function of pi_theta, with the change of D(s) itself
     (fspo.losses.divergence_surrogate); J, beta, h already divided by `scale`."""
+    adv = centred(batch.adv_d, centre)
 
     def d_hat(mean: torch.Tensor, log_std: torch.Tensor) -> torch.Tensor:
         ratio = likelihood_ratio(batch, mean, log_std)
         kl_old = gaussian_kl(batch.mean, batch.log_std, mean, log_std)
         div_new = gaussian_kl(mean, log_std, *pi_b)
-        return losses.divergence_surrogate(j_d, ratio, batch.adv_d, div_new / scale,
+        return losses.divergence_surrogate(j_d, ratio, adv, div_new / scale,
                                            div_old / scale, kl_old, beta, h_d, gamma)
 
     return d_hat
+
+
+def step_limit(j_c: float, h_c: float, cut: float | None) -> float:
+    """The limit step 3's C-hat aims at in this update: h_C, or with a share `cut` of the
+    excess, J_C - cut (J_C - h_C) while J_C > h_C (TrainConfig.proj_cost_cut)."""
+    if cut is None or j_c <= h_c:
+        return h_c
+    return j_c - cut * (j_c - h_c)
 
 
 def fspo_update(agent: FSPOAgent, batch: Batch) -> dict[str, float]:
@@ -86,13 +106,16 @@ def fspo_update(agent: FSPOAgent, batch: Batch) -> dict[str, float]:
         with torch.no_grad():
             pi_b = agent.baseline.dist_raw(batch.raw_obs)
         d_hat = divergence_surrogate(batch, pi_b, agent.rollout.div.reshape(-1), s_d,
-                                     agent.j_d / s_d, cfg.beta / s_d, cfg.h_d / s_d, cfg.gamma)
+                                     agent.j_d / s_d, cfg.beta / s_d, cfg.h_d / s_d, cfg.gamma,
+                                     cfg.surrogate_centred)
         metrics["proj_d_kl"], metrics["D_hat"] = project(
             actor, batch, d_hat, agent.nu.value, cfg)
         agent.nu.update(relative_violation(agent.j_d, cfg.h_d, cfg.violation_clip), 0.0)  # line 7
     if variant.projects_cost:  # line 8 -> theta_{k+1}
         s_c = agent.scalers[1].scale
-        c_hat = cost_surrogate(batch, agent.j_c / s_c, cfg.eta / s_c, agent.h_c / s_c, cfg.gamma)
+        h_step = step_limit(agent.j_c, agent.h_c, cfg.proj_cost_cut)
+        c_hat = cost_surrogate(batch, agent.j_c / s_c, cfg.eta / s_c, h_step / s_c, cfg.gamma,
+                               cfg.surrogate_centred)
         keep = reward_surrogate(batch) if cfg.proj_keep_reward else None
         metrics["proj_c_kl"], metrics["C_hat"] = project(
             actor, batch, c_hat, agent.mu.value, cfg, agent.cost_step_kl(), keep)
