@@ -230,12 +230,16 @@ class TrainConfig(BaseModel):
     # (seed 3 parked at the start after 4 updates). With a share f, each update's C-hat aims at
     # J_C - f (J_C - h_C) while J_C exceeds h_C, so one update is asked to remove only that
     # share of the excess (fspo.algos.fspo.step_limit); the multiplier's rule still sees h_C.
-    proj_cost_cut: Share | None = Field(None, description="share of the excess J_C - h_C that "
+    # 0.25 (chosen before any run, not tuned): on the tight draw's 12 untuned tasks, the same
+    # runs where the limit was met and criteria 10 -> 10 of 12 (final safety -0.4 points);
+    # reach_avoid's target met in 3 seeds of 6, none before (README, issue 9)
+    proj_cost_cut: Share | None = Field(0.25, description="share of the excess J_C - h_C that "
                                         "step 3 aims to remove in one update (null: all of it, "
                                         "C-hat aims at h_C as in eq. 17)")
-    # eqs. 12 and 17 with A - mean(A) (fspo.algos.fspo.centred): at pi_k the surrogate is then
+    # eqs. 12 and 17 with A - mean(A) (fspo.losses.centred): at pi_k the surrogate is then
     # J - h; uncentred, the critic's mean error times 1/(1 - gamma) = 100 kept C-hat positive
-    # on reach_avoid (seed 3) after the cost had fallen to a tenth of the limit (issue 9)
+    # on reach_avoid (seed 3) after the cost had fallen to a tenth of the limit (issue 9). Off:
+    # measured on reach_avoid seeds 0-3 it was worse in three (seed 3: 73.6 -> 25.9% complete)
     surrogate_centred: bool = Field(False, description="D-hat and C-hat with their advantages "
                                     "centred over the batch")
     beta: float = Field(1.0, description="eq. 12 trust coefficient beta_k")
@@ -504,7 +508,7 @@ def settings_of(items: Iterable[str]) -> tuple[dict[str, Any], dict[str, str]]:
 # shape, same shaping), not with today's defaults.
 RECORDED_BEFORE = {
     "distance": "euclidean", "guide": False, "violation_clip": 0.0, "projection_hinge": False,
-    "proj_keep_reward": False,
+    "proj_keep_reward": False, "proj_cost_cut": None,
 }
 
 

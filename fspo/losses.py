@@ -20,6 +20,14 @@ def standardised(adv: torch.Tensor) -> torch.Tensor:
     return (adv - adv.mean()) / (adv.std() + 1e-8)
 
 
+def centred(adv: torch.Tensor) -> torch.Tensor:
+    """Advantages to mean 0 over the batch, their scale kept (the cost surrogates of CPO and
+    PCPO, after Achiam et al.'s implementation in OpenAI's safety-starter-agents; FSPO's D-hat
+    and C-hat with `surrogate_centred`). E[A] under pi_k is 0 in theory, so its sample mean,
+    which eqs. 12 and 17 multiply by 1/(1 - gamma), is the critic's error."""
+    return adv - adv.mean()
+
+
 def sqrt_mean_kl(kl_old: torch.Tensor) -> torch.Tensor:
     """sqrt(E_s[KL(pi_k, pi_theta)[s]]), the trust-region penalty of eqs. 6, 12, 17."""
     return torch.sqrt(kl_old.mean().clamp_min(_SQRT_FLOOR))

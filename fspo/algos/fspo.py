@@ -34,19 +34,10 @@ def likelihood_ratio(batch: Batch, mean: torch.Tensor, log_std: torch.Tensor) ->
     return torch.exp(gaussian_log_prob(mean, log_std, batch.actions) - batch.logp)
 
 
-def centred(adv: torch.Tensor, centre: bool) -> torch.Tensor:
-    """A - mean(A) where `centre` (TrainConfig.surrogate_centred), else A. E[A] under pi_k is 0
-    in theory, and its sample mean, multiplied by 1/(1 - gamma) in eqs. 12 and 17, is then
-    only the critic's error: centred, the surrogate at pi_k is J - h, as eq. 17 means it to be
-    (the cost advantages of CPO and PCPO here are centred the same way, fspo.algos.trust_region,
-    after Achiam et al.'s implementation in OpenAI's safety-starter-agents)."""
-    return adv - adv.mean() if centre else adv
-
-
 def cost_surrogate(batch: Batch, j_c: float, eta: float, h_c: float, gamma: float,
                    centre: bool = False) -> Surrogate:
     """C-hat of eq. 17 as a function of pi_theta (all in the cost critic's unit)."""
-    adv = centred(batch.adv_c, centre)
+    adv = losses.centred(batch.adv_c) if centre else batch.adv_c  # surrogate_centred
 
     def c_hat(mean: torch.Tensor, log_std: torch.Tensor) -> torch.Tensor:
         ratio = likelihood_ratio(batch, mean, log_std)
@@ -73,7 +64,7 @@ def divergence_surrogate(batch: Batch, pi_b: tuple[torch.Tensor, torch.Tensor],
                          h_d: float, gamma: float, centre: bool = False) -> Surrogate:
     """D-hat of eq. 12 as a function of pi_theta, with the change of D(s) itself
     (fspo.losses.divergence_surrogate); J, beta, h already divided by `scale`."""
-    adv = centred(batch.adv_d, centre)
+    adv = losses.centred(batch.adv_d) if centre else batch.adv_d
 
     def d_hat(mean: torch.Tensor, log_std: torch.Tensor) -> torch.Tensor:
         ratio = likelihood_ratio(batch, mean, log_std)

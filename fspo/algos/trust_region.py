@@ -30,7 +30,7 @@ import torch
 from torch.nn.utils import parameters_to_vector, vector_to_parameters
 
 from fspo.algos.onpolicy import OnPolicyAgent
-from fspo.losses import standardised
+from fspo.losses import centred, standardised
 from fspo.buffer import Batch
 from fspo.config import TrainConfig
 from fspo.networks import (
@@ -158,7 +158,7 @@ def surrogates(actor: GaussianActor, batch: Batch, gamma: float) -> Surrogates:
     mean, log_std = actor(batch.obs)
     ratio = torch.exp(gaussian_log_prob(mean, log_std, batch.actions) - batch.logp)
     adv_r = standardised(batch.adv_r)
-    adv_c = batch.adv_c - batch.adv_c.mean()
+    adv_c = centred(batch.adv_c)
     return Surrogates(
         reward=(ratio * adv_r).mean(),
         cost=(ratio * adv_c).mean() / (1.0 - gamma),
