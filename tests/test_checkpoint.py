@@ -150,6 +150,10 @@ def test_a_recorded_config_without_new_fields_reads_back_as_trained() -> None:
     old = TrainConfig().to_dict()
     del old["proj_keep_reward"]
     assert config_from_record(old).proj_keep_reward is False and TrainConfig().proj_keep_reward
+    # and one from before step 3 aimed at part of the excess aims at h_C itself
+    old = TrainConfig().to_dict()
+    del old["proj_cost_cut"]
+    assert config_from_record(old).proj_cost_cut is None and TrainConfig().proj_cost_cut == 0.25
 
 
 def test_resume_of_a_run_killed_before_its_first_checkpoint_starts_clean(tmp_path):
