@@ -62,26 +62,31 @@ def test_away_from_pi_k_the_two_differ_by_the_mean_times_the_mean_ratio():
     assert raw - cen == pytest.approx(10 * 3.0 * float(ratio.mean()), rel=1e-5)
 
 
+def calls_of(monkeypatch, name: str) -> list[tuple]:
+    """The positional arguments of every call of fspo.algos.fspo.`name` from now on (the real
+    function still runs)."""
+    import fspo.algos.fspo as fspo_algo
+
+    seen: list[tuple] = []
+    real = getattr(fspo_algo, name)
+
+    def spy(*args):
+        seen.append(args)
+        return real(*args)
+
+    monkeypatch.setattr(fspo_algo, name, spy)
+    return seen
+
+
 @pytest.mark.parametrize("centre", [True, False])
 def test_the_option_reaches_both_projections(tmp_path, monkeypatch, centre):
-    import fspo.algos.fspo as fspo_algo
-    from fspo.trainer import train
     from test_trainer import toy_config
 
-    seen: dict[str, list[bool]] = {"c": [], "d": []}
-    real_c, real_d = fspo_algo.cost_surrogate, fspo_algo.divergence_surrogate
+    from fspo.trainer import train
 
-    def spy_c(*args):
-        seen["c"].append(args[-1])
-        return real_c(*args)
-
-    def spy_d(*args):
-        seen["d"].append(args[-1])
-        return real_d(*args)
-
-    monkeypatch.setattr(fspo_algo, "cost_surrogate", spy_c)
-    monkeypatch.setattr(fspo_algo, "divergence_surrogate", spy_d)
+    c_calls = calls_of(monkeypatch, "cost_surrogate")
+    d_calls = calls_of(monkeypatch, "divergence_surrogate")
     train(toy_config(algo="fspo_m", h_c=0.0, surrogate_centred=centre, extend_factor=1.0),
           tmp_path, log=lambda s: None)
-    assert seen["c"] and set(seen["c"]) == {centre}
-    assert seen["d"] and set(seen["d"]) == {centre}
+    assert c_calls and {args[-1] for args in c_calls} == {centre}
+    assert d_calls and {args[-1] for args in d_calls} == {centre}

@@ -4,6 +4,7 @@ and at h_C itself otherwise or without the option; the multiplier's rule still s
 from __future__ import annotations
 
 import pytest
+from test_centred_surrogates import calls_of
 from test_estimates import COSTLY_ID
 from test_trainer import collect_and_update, toy_config
 
@@ -27,21 +28,14 @@ def test_step_3_aims_at_the_step_limit(tmp_path, monkeypatch, cut, share_of_j):
     """Cost 1 at each of 16 steps: J_C = 16 against h_C = 4, so a quarter of the excess is
     16 - 3 = 13. C-hat gets J_C and its limit in the critic's unit; their ratio is the scale's
     free figure."""
-    seen = []
-    real = fspo_algo.cost_surrogate
-
-    def spy(batch, j_c, eta, h_c, gamma, *rest):
-        seen.append((j_c, h_c))
-        return real(batch, j_c, eta, h_c, gamma, *rest)
-
-    monkeypatch.setattr(fspo_algo, "cost_surrogate", spy)
+    seen = calls_of(monkeypatch, "cost_surrogate")
     cfg = toy_config(algo="spo_m", env_id=COSTLY_ID, num_steps=16, num_minibatches=2, h_c=4.0,
                      proj_cost_cut=cut)
     tr = Trainer(cfg, tmp_path, log=lambda s: None)
     collect_and_update(tr)
     tr.envs.close()
     assert tr.agent.j_c == pytest.approx(16.0)
-    (j_c, h_c), = seen
+    (_, j_c, _, h_c, *_), = seen  # (batch, J_C, eta, h, gamma, centre) in the critic's unit
     assert h_c / j_c == pytest.approx(share_of_j)
     assert tr.agent.h_c == 4.0  # the run's limit is unchanged
 
