@@ -24,6 +24,13 @@ competence FSPO needs from it, and every further episode of it is one more unsaf
 episode (case2 unaided, seed 0: complete in 94% of its episodes from 126k steps on, and 1,040
 more episodes, 0.1% of them safe, to its 300k steps).
 
+Or it gives up (`give_up` g: at g x `total_steps` env steps, none of its last `STOP_WINDOW`
+episodes, all of them while fewer have ended, completed the task; `baseline_give_up`, the
+PPO-Lagrangian try of `baseline_algo: auto`). That try is kept as pi_B only if it completes half
+of its last 100 episodes; one that has completed none by half its budget is replaced by
+reward-only PPO anyway, and its 400k steps were most of a run's time (reach_avoid, delivery and
+the tight draw: 0% from the first episode to the last, README).
+
 The windows are checkpointed, so a resumed run decides as the uninterrupted one.
 """
 
@@ -54,6 +61,8 @@ class Budget:
         self.stop_completion = cfg.stop_completion
         self.successes: deque[float] = deque(maxlen=STOP_WINDOW)
         self.stopped_early = False
+        self.give_up_at = None if cfg.give_up is None else math.ceil(cfg.give_up * self.total)
+        self.gave_up = False
 
     def observe_episodes(self, rows: list[dict[str, Any]]) -> None:
         """The episodes that ended in an update (for `stop_completion`)."""
@@ -64,6 +73,11 @@ class Budget:
         share."""
         return (self.stop_completion is not None and len(self.successes) == STOP_WINDOW
                 and sum(self.successes) / STOP_WINDOW >= self.stop_completion)
+
+    def hopeless(self, global_step: int) -> bool:
+        """`give_up` holds at `global_step`: none of the last STOP_WINDOW episodes completed."""
+        return (self.give_up_at is not None and self.give_up_at <= global_step < self.total
+                and not any(self.successes))
 
     def observe(self, row: dict[str, Any]) -> None:
         """Record an update's J^C with the episodes that ended in it (an update in which none
@@ -91,6 +105,9 @@ class Budget:
         if self.competent():
             self.stopped_early = self.stopped_early or global_step < self.total
             return False
+        if self.hopeless(global_step):
+            self.gave_up = True
+            return False
         if global_step < self.total:
             return True
         return self.constrained and global_step < self.cap and self.violated()
@@ -107,7 +124,10 @@ class Budget:
 
     def end_note(self, global_step: int) -> str | None:
         """What ended an extended or early-stopped run: the constraint met, the cap, or the
-        completion criterion (None: it ran to total_steps)."""
+        completion criterion, or giving up (None: it ran to total_steps)."""
+        if self.gave_up:
+            return (f"gave up at {global_step:,} of {self.total:,} steps: none of the last "
+                    f"{len(self.successes)} episodes completed the task (give_up)")
         if self.stopped_early:
             return (f"stopped at {global_step:,} of {self.total:,} steps: the last "
                     f"{STOP_WINDOW} episodes completed {sum(self.successes) / STOP_WINDOW:.0%} "

@@ -152,6 +152,14 @@ class TrainConfig(BaseModel):
                                           "its last 100 episodes complete this share")
     baseline_stop: float | None = Field(0.9, gt=0, le=1, description="stop_completion of a "
                                         "reward-only ppo baseline (null: its full budget)")
+    # a phase that has reached this share of total_steps with none of its last 100 episodes
+    # (all, while fewer) complete stops there (fspo.budget; None: off). baseline_give_up is
+    # baseline_algo auto's PPO-Lagrangian try's: a try that completes nothing by then is
+    # replaced by reward-only PPO anyway, and it was most of the run's time (issue 9)
+    give_up: Share | None = Field(None, description="stop a phase at this share of "
+                                  "total_steps if none of its last 100 episodes completed")
+    baseline_give_up: Share | None = Field(0.5, description="give_up of baseline_algo auto's "
+                                           "PPO-Lagrangian try (null: its full budget)")
     num_envs: Count = Field(8, description="environments stepped in parallel")
     # worker processes that step them with --vector async: each steps num_envs / num_workers
     # envs per message (fspo.vector), amortising the pipe round trip over several env steps
@@ -508,7 +516,7 @@ def settings_of(items: Iterable[str]) -> tuple[dict[str, Any], dict[str, str]]:
 # shape, same shaping), not with today's defaults.
 RECORDED_BEFORE = {
     "distance": "euclidean", "guide": False, "violation_clip": 0.0, "projection_hinge": False,
-    "proj_keep_reward": False, "proj_cost_cut": None,
+    "proj_keep_reward": False, "proj_cost_cut": None, "baseline_give_up": None,
 }
 
 

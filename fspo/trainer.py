@@ -252,20 +252,21 @@ def train_baseline(cfg: TrainConfig, run_dir: Path, resume: bool = False,
     reward-only PPO is trained into baseline/. A baseline/ already there (a resumed run) is
     continued with the algorithm its config names."""
 
-    def one(algo: str, sub: str) -> Path:
+    def one(algo: str, sub: str, give_up: float | None = None) -> Path:
         # baseline_stop ends the reward-only baseline once it is competent (its later episodes
         # only make its route faster and no safer); PPO-Lagrangian's buy safety, so it trains on
         stop = cfg.baseline_stop if algo == "ppo" else None
         bcfg = cfg.replace(algo=algo, total_steps=cfg.baseline_steps, extend_factor=1.0,
-                           stop_completion=stop)
+                           stop_completion=stop, give_up=give_up)
         return Trainer(bcfg, run_dir / sub, log=log).run(resume=resume, phase=f"baseline {algo}")
 
     if cfg.baseline_algo != "auto":
         return one(cfg.baseline_algo, "baseline")
     chosen = run_dir / "baseline" / "config.yaml"
-    if chosen.exists():
-        return one(str(yaml.safe_load(chosen.read_text()).get("algo", "ppo")), "baseline")
-    one("ppo_lag", "baseline-ppo_lag")
+    if chosen.exists():  # as it was trained: a kept PPO-Lagrangian try with its give_up
+        recorded = yaml.safe_load(chosen.read_text())
+        return one(str(recorded.get("algo", "ppo")), "baseline", recorded.get("give_up"))
+    one("ppo_lag", "baseline-ppo_lag", give_up=cfg.baseline_give_up)  # gives up: fspo.budget
     rate, n = completion_rate(run_dir / "baseline-ppo_lag" / EPISODES_CSV, AUTO_WINDOW)
     if rate >= AUTO_COMPLETES:
         log(f"baseline auto: PPO-Lagrangian completed {rate:.0%} of its last {n} episodes "

@@ -8,7 +8,7 @@ import math
 import pytest
 
 from fspo.budget import Budget
-from fspo.config import TrainConfig
+from fspo.config import ConfigError, TrainConfig
 
 
 def budget(algo: str = "fspo_m", h_c: float | None = 10.0, **kw) -> Budget:
@@ -165,3 +165,54 @@ def test_baseline_stop_is_the_reward_only_baselines_stop_completion_only(tmp_pat
     assert base["algo"] == algo
     assert base["stop_completion"] == (0.8 if algo == "ppo" else None)
     assert main["stop_completion"] is None and main["baseline_stop"] == 0.8
+
+
+def test_give_up_stops_at_its_share_once_none_of_the_last_100_completed() -> None:
+    b = budget(algo="ppo_lag", give_up=0.5, total_steps=10_000)
+    b.observe_episodes(successes(*[0] * 150))
+    assert b.goes_on(4_999)  # before half the budget: no verdict
+    assert not b.goes_on(5_000)
+    assert b.end_note(5_120) == ("gave up at 5,120 of 10,000 steps: none of the last 100 "
+                                 "episodes completed the task (give_up)")
+
+
+def test_give_up_one_completion_in_the_last_100_keeps_a_phase_going() -> None:
+    b = budget(algo="ppo_lag", give_up=0.5, total_steps=10_000)
+    b.observe_episodes(successes(1, *[0] * 99))  # the success is the oldest of the 100
+    assert b.goes_on(5_000) and b.goes_on(9_999) and not b.goes_on(10_000)
+    assert b.end_note(10_000) is None  # it ran to total_steps
+    b.observe_episodes(successes(0))  # now out of the window
+    assert not b.goes_on(9_999)
+
+
+def test_give_up_with_no_episode_ended_counts_as_none_completed() -> None:
+    b = budget(algo="ppo_lag", give_up=0.25, total_steps=1_000)
+    assert b.goes_on(249) and not b.goes_on(250)
+    assert "none of the last 0 episodes" in b.end_note(250)
+
+
+def test_without_give_up_a_phase_that_completes_nothing_runs_its_budget() -> None:
+    b = budget(algo="ppo_lag", total_steps=10_000)
+    b.observe_episodes(successes(*[0] * 200))
+    assert b.goes_on(9_999) and not b.goes_on(10_000) and b.end_note(10_000) is None
+
+
+def test_give_up_window_round_trip() -> None:
+    a = budget(algo="ppo_lag", give_up=0.5, total_steps=10_000)
+    a.observe_episodes(successes(*[0] * 99, 1))
+    b = budget(algo="ppo_lag", give_up=0.5, total_steps=10_000)
+    b.load_state_dict(a.state_dict())
+    assert a.goes_on(6_000) and b.goes_on(6_000)
+    for x in (a, b):
+        x.observe_episodes(successes(*[0] * 99))  # the success is still the oldest of 100
+    assert a.goes_on(6_000) and b.goes_on(6_000)
+    for x in (a, b):
+        x.observe_episodes(successes(0))
+    assert not a.goes_on(6_000) and not b.goes_on(6_000)
+
+
+@pytest.mark.parametrize("field", ["give_up", "baseline_give_up"])
+@pytest.mark.parametrize("bad", [0.0, -0.5, 1.5])
+def test_give_up_outside_0_1_is_refused(field, bad) -> None:
+    with pytest.raises(ConfigError, match=field):
+        TrainConfig(**{field: bad})

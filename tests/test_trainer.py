@@ -4,6 +4,7 @@ info["cost"] trains)."""
 
 from __future__ import annotations
 
+import csv
 import math
 
 import gymnasium as gym
@@ -313,3 +314,57 @@ def test_completion_rate_reads_the_last_episodes(tmp_path) -> None:
     assert completion_rate(path, 100) == (0.75, 4)
     path.write_text("episode,success\n")
     assert completion_rate(path, 100) == (0.0, 0)
+
+
+NEVER_ID = "fspo-test/PointNever-v0"
+
+
+class PointNever(PointGoal):
+    """PointGoal with its goal outside the box the point is clipped to: no episode completes."""
+
+    def __init__(self, **kw) -> None:
+        super().__init__(**kw)
+        self.goal = np.array([3.0, 0.0])
+
+
+if NEVER_ID not in gym.registry:
+    gym.register(NEVER_ID, entry_point=PointNever)
+
+
+@pytest.mark.parametrize(("give_up", "try_steps"), [(0.25, 256), (None, 1024)])
+def test_auto_baselines_ppo_lagrangian_try_gives_up_when_it_completes_nothing(
+    tmp_path, give_up, try_steps
+) -> None:
+    """`baseline_give_up`: auto's PPO-Lagrangian try, completing none of its episodes, stops at
+    that share of baseline_steps (0.25 x 1024 = 256 = two rollouts of 2 x 64) and reward-only
+    PPO becomes pi_B as after a full try; null runs the whole try; reward-only PPO and the main
+    phase never give up."""
+    import yaml
+
+    logs: list[str] = []
+    cfg = toy_config(env_id=NEVER_ID, algo="fspo_m", baseline_algo="auto", total_steps=128,
+                     baseline_steps=1024, baseline_give_up=give_up)
+    train(cfg, tmp_path, log=logs.append)
+    with open(tmp_path / "baseline-ppo_lag" / "updates.csv", newline="") as fh:
+        steps = [int(r["global_step"]) for r in csv.DictReader(fh)]
+    assert steps[-1] == try_steps
+    tried = yaml.safe_load((tmp_path / "baseline-ppo_lag" / "config.yaml").read_text())
+    assert tried["give_up"] == give_up
+    assert any("gave up at 256 of 1,024 steps" in line for line in logs) is (give_up is not None)
+    base = yaml.safe_load((tmp_path / "baseline" / "config.yaml").read_text())
+    main = yaml.safe_load((tmp_path / "config.yaml").read_text())
+    assert base["algo"] == "ppo" and base["give_up"] is None and main["give_up"] is None
+    with open(tmp_path / "baseline" / "updates.csv", newline="") as fh:
+        assert int(list(csv.DictReader(fh))[-1]["global_step"]) == 1024
+
+
+def test_an_explicit_ppo_lagrangian_baseline_never_gives_up(tmp_path) -> None:
+    import yaml
+
+    cfg = toy_config(env_id=NEVER_ID, algo="fspo_m", baseline_algo="ppo_lag", total_steps=128,
+                     baseline_steps=512, baseline_give_up=0.25)
+    train(cfg, tmp_path, log=lambda s: None)
+    base = yaml.safe_load((tmp_path / "baseline" / "config.yaml").read_text())
+    assert base["algo"] == "ppo_lag" and base["give_up"] is None
+    with open(tmp_path / "baseline" / "updates.csv", newline="") as fh:
+        assert int(list(csv.DictReader(fh))[-1]["global_step"]) == 512
