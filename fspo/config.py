@@ -155,10 +155,12 @@ class TrainConfig(BaseModel):
     # a phase that has reached this share of total_steps with none of its last 100 episodes
     # (all, while fewer) complete stops there (fspo.budget; None: off). baseline_give_up is
     # baseline_algo auto's PPO-Lagrangian try's: a try that completes nothing by then is
-    # replaced by reward-only PPO anyway, and it was most of the run's time (issue 9)
+    # replaced by reward-only PPO anyway, and it was most of the run's time (issue 9). 0.75,
+    # not the 0.5 first chosen: on holdout-09 PPO-Lagrangian first completed at 242k of 400k
+    # steps, then in all its episodes (README, "Giving up")
     give_up: Share | None = Field(None, description="stop a phase at this share of "
                                   "total_steps if none of its last 100 episodes completed")
-    baseline_give_up: Share | None = Field(0.5, description="give_up of baseline_algo auto's "
+    baseline_give_up: Share | None = Field(0.75, description="give_up of baseline_algo auto's "
                                            "PPO-Lagrangian try (null: its full budget)")
     num_envs: Count = Field(8, description="environments stepped in parallel")
     # worker processes that step them with --vector async: each steps num_envs / num_workers

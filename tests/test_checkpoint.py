@@ -158,7 +158,7 @@ def test_a_recorded_config_without_new_fields_reads_back_as_trained() -> None:
     old = TrainConfig().to_dict()
     del old["baseline_give_up"]
     assert config_from_record(old).baseline_give_up is None
-    assert TrainConfig().baseline_give_up == 0.5
+    assert TrainConfig().baseline_give_up == 0.75
 
 
 def test_resume_of_a_run_killed_before_its_first_checkpoint_starts_clean(tmp_path):
