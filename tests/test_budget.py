@@ -132,9 +132,11 @@ def test_stop_completion_counts_only_the_last_100() -> None:
     assert not b.goes_on(5_000)
 
 
-def test_without_stop_completion_success_changes_nothing() -> None:
-    b = budget(algo="ppo", total_steps=10_000)
-    b.observe_episodes(successes(*[1] * 200))
+@pytest.mark.parametrize(("algo", "flag"), [("ppo", 1), ("ppo_lag", 0)])
+def test_without_stop_completion_or_give_up_a_phase_runs_its_budget(algo, flag) -> None:
+    """Neither all successes nor all failures end a phase early without its criterion."""
+    b = budget(algo=algo, total_steps=10_000)
+    b.observe_episodes(successes(*[flag] * 200))
     assert b.goes_on(9_999) and not b.goes_on(10_000) and b.end_note(10_000) is None
 
 
@@ -189,12 +191,6 @@ def test_give_up_with_no_episode_ended_counts_as_none_completed() -> None:
     b = budget(algo="ppo_lag", give_up=0.25, total_steps=1_000)
     assert b.goes_on(249) and not b.goes_on(250)
     assert "none of the last 0 episodes" in b.end_note(250)
-
-
-def test_without_give_up_a_phase_that_completes_nothing_runs_its_budget() -> None:
-    b = budget(algo="ppo_lag", total_steps=10_000)
-    b.observe_episodes(successes(*[0] * 200))
-    assert b.goes_on(9_999) and not b.goes_on(10_000) and b.end_note(10_000) is None
 
 
 def test_give_up_window_round_trip() -> None:
