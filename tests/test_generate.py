@@ -163,6 +163,12 @@ def test_a_fresh_draw_is_named_apart_and_drawn_from_its_own_seeds() -> None:
         assert entry.name.startswith("fresh2-")
         assert (SUITE.parent / "suite-fresh2" / f"{entry.name}.yaml").read_text() \
             == generate_entry(entry).text
+    # and the third (bench/suite-fresh3, seed 6000, drawn after baseline_give_up)
+    fresh3 = suite(6000, "fresh3")
+    for entry in (fresh3[1], fresh3[13]):  # a sequence and a choice task
+        assert entry.name.startswith("fresh3-")
+        assert (SUITE.parent / "suite-fresh3" / f"{entry.name}.yaml").read_text() \
+            == generate_entry(entry).text
 
 
 def test_a_tight_draw_sets_its_limit_by_its_own_rule() -> None:
