@@ -26,12 +26,12 @@ more episodes, 0.1% of them safe, to its 300k steps).
 
 Or it gives up (`give_up` g: at g x `total_steps` env steps, none of its last `STOP_WINDOW`
 episodes, all of them while fewer have ended, completed the task; `baseline_give_up`, the
-PPO-Lagrangian try of `baseline_algo: auto`, 0.75). That try is kept as pi_B only if it
-completes half of its last 100 episodes; one that has completed none by 300k of its 400k steps
-is replaced by reward-only PPO anyway, and its 400k steps were most of a run's time (reach_avoid,
-delivery and the tight draw: 0% from the first episode to the last). Tries that did the task
-started completing at 59k-242k steps (holdout-09 the latest), so 0.5 would have given up on one
-of them (README, "Giving up").
+PPO-Lagrangian try of `baseline_algo: auto`). That try is kept as pi_B only if it completes half
+of its last 100 episodes, and where it completes nothing (reach_avoid, delivery, the tight
+draw: 0% from the first episode to the last) its 400k steps are most of a run's time. Off by
+default: of the tries that did the task, most first completed at 26k-77k steps, but holdout-09
+at 242k and fresh3-16 at 306k (100% of its last 100 episodes at 400k), so a give-up at 0.75
+would have thrown one away and 0.5 both (README, "Giving up").
 
 The windows are checkpointed, so a resumed run decides as the uninterrupted one.
 """

@@ -155,12 +155,13 @@ class TrainConfig(BaseModel):
     # a phase that has reached this share of total_steps with none of its last 100 episodes
     # (all, while fewer) complete stops there (fspo.budget; None: off). baseline_give_up is
     # baseline_algo auto's PPO-Lagrangian try's: a try that completes nothing by then is
-    # replaced by reward-only PPO anyway, and it was most of the run's time (issue 9). 0.75,
-    # not the 0.5 first chosen: on holdout-09 PPO-Lagrangian first completed at 242k of 400k
-    # steps, then in all its episodes (README, "Giving up")
+    # replaced by reward-only PPO, and it was most of the run's time (issue 9). Off by default:
+    # tries that did the task first completed as late as 242k (holdout-09) and 306k
+    # (fresh3-16) of their 400k steps, so no share that saves much time is safe (README,
+    # "Giving up")
     give_up: Share | None = Field(None, description="stop a phase at this share of "
                                   "total_steps if none of its last 100 episodes completed")
-    baseline_give_up: Share | None = Field(0.75, description="give_up of baseline_algo auto's "
+    baseline_give_up: Share | None = Field(None, description="give_up of baseline_algo auto's "
                                            "PPO-Lagrangian try (null: its full budget)")
     num_envs: Count = Field(8, description="environments stepped in parallel")
     # worker processes that step them with --vector async: each steps num_envs / num_workers
@@ -518,7 +519,7 @@ def settings_of(items: Iterable[str]) -> tuple[dict[str, Any], dict[str, str]]:
 # shape, same shaping), not with today's defaults.
 RECORDED_BEFORE = {
     "distance": "euclidean", "guide": False, "violation_clip": 0.0, "projection_hinge": False,
-    "proj_keep_reward": False, "proj_cost_cut": None, "baseline_give_up": None,
+    "proj_keep_reward": False, "proj_cost_cut": None,
 }
 
 

@@ -167,10 +167,9 @@ def _settings_key(config: dict[str, Any]) -> tuple[tuple[str, str], ...]:
 
 # fields whose default changed after they were added: a run written before the field existed
 # ran as this value, not as today's default (`baseline_algo` was reward-only PPO before "auto",
-# step 2's anchor fixed before the ratchet, the reward-only baseline and auto's PPO-Lagrangian try
-# ran their full budgets)
+# step 2's anchor fixed before the ratchet, the reward-only baseline ran its full budget)
 ABSENT_MEANS: dict[str, Any] = {"baseline_algo": "ppo", "anchor": "fixed",
-                                 "baseline_stop": None, "baseline_give_up": None}
+                                 "baseline_stop": None}
 
 
 def _completed(config: dict[str, Any]) -> dict[str, Any]:

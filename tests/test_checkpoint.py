@@ -154,11 +154,6 @@ def test_a_recorded_config_without_new_fields_reads_back_as_trained() -> None:
     old = TrainConfig().to_dict()
     del old["proj_cost_cut"]
     assert config_from_record(old).proj_cost_cut is None and TrainConfig().proj_cost_cut == 0.25
-    # and one from before auto's PPO-Lagrangian try could give up ran it to its end
-    old = TrainConfig().to_dict()
-    del old["baseline_give_up"]
-    assert config_from_record(old).baseline_give_up is None
-    assert TrainConfig().baseline_give_up == 0.75
 
 
 def test_resume_of_a_run_killed_before_its_first_checkpoint_starts_clean(tmp_path):

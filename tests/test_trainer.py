@@ -337,13 +337,14 @@ def test_auto_baselines_ppo_lagrangian_try_gives_up_when_it_completes_nothing(
 ) -> None:
     """`baseline_give_up`: auto's PPO-Lagrangian try, completing none of its episodes, stops at
     that share of baseline_steps (0.25 x 1024 = 256 = two rollouts of 2 x 64) and reward-only
-    PPO becomes pi_B as after a full try; null runs the whole try; reward-only PPO and the main
-    phase never give up."""
+    PPO becomes pi_B as after a full try; null (the default) runs the whole try; reward-only PPO
+    and the main phase never give up."""
     import yaml
 
     logs: list[str] = []
+    given = {} if give_up is None else {"baseline_give_up": give_up}
     cfg = toy_config(env_id=NEVER_ID, algo="fspo_m", baseline_algo="auto", total_steps=128,
-                     baseline_steps=1024, baseline_give_up=give_up)
+                     baseline_steps=1024, **given)
     train(cfg, tmp_path, log=logs.append)
     with open(tmp_path / "baseline-ppo_lag" / "updates.csv", newline="") as fh:
         steps = [int(r["global_step"]) for r in csv.DictReader(fh)]
