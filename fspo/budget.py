@@ -62,9 +62,8 @@ class Budget:
         self.announced = False
         self.stop_completion = cfg.stop_completion
         self.successes: deque[float] = deque(maxlen=STOP_WINDOW)
-        self.stopped_early = False
         self.give_up_at = None if cfg.give_up is None else math.ceil(cfg.give_up * self.total)
-        self.gave_up = False
+        self.ended_by: str | None = None  # the criterion that ended it early, if one did
 
     def observe_episodes(self, rows: list[dict[str, Any]]) -> None:
         """The episodes that ended in an update (for `stop_completion`)."""
@@ -105,10 +104,11 @@ class Budget:
     def goes_on(self, global_step: int) -> bool:
         """Whether the run takes another rollout at `global_step` env steps."""
         if self.competent():
-            self.stopped_early = self.stopped_early or global_step < self.total
+            if global_step < self.total:
+                self.ended_by = "stop_completion"
             return False
         if self.hopeless(global_step):
-            self.gave_up = True
+            self.ended_by = "give_up"
             return False
         if global_step < self.total:
             return True
@@ -127,10 +127,10 @@ class Budget:
     def end_note(self, global_step: int) -> str | None:
         """What ended an extended or early-stopped run: the constraint met, the cap, or the
         completion criterion, or giving up (None: it ran to total_steps)."""
-        if self.gave_up:
+        if self.ended_by == "give_up":
             return (f"gave up at {global_step:,} of {self.total:,} steps: none of the last "
                     f"{len(self.successes)} episodes completed the task (give_up)")
-        if self.stopped_early:
+        if self.ended_by == "stop_completion":
             return (f"stopped at {global_step:,} of {self.total:,} steps: the last "
                     f"{STOP_WINDOW} episodes completed {sum(self.successes) / STOP_WINDOW:.0%} "
                     f"(>= {self.stop_completion:.0%}, stop_completion)")
