@@ -44,7 +44,7 @@ from typing import Any
 
 from fspo.config import TrainConfig
 
-STOP_WINDOW = 100  # episodes that decide stop_completion (and baseline_algo auto, fspo.trainer)
+STOP_WINDOW = 100  # episodes that decide stop_completion (and baseline_algo auto / staged)
 
 
 class Budget:

@@ -296,11 +296,15 @@ class TrainConfig(BaseModel):
         "kl", description="pcpo / space projections: 'kl' (L = F) or 'l2' (L = I)")
     # Baseline pi_B when no --baseline is given (trained first, recorded in the run dir).
     # "auto": PPO-Lagrangian, or reward-only PPO where PPO-Lagrangian does not do the task
-    # (fspo.trainer.train_baseline); the default since the generated suite measured it against
-    # "ppo" (README, the suite; "ppo" was the default before, and Table I keeps it)
-    baseline_algo: Literal["ppo", "ppo_lag", "auto"] = Field(
-        "auto", description="algorithm of pi_B: ppo, ppo_lag, or auto (ppo_lag where it "
-        "completes >= 50% of its last 100 episodes, else ppo)")
+    # (fspo.trainer.train_baseline); measured against "ppo" by the generated suite, the
+    # default before "staged" ("ppo" before it, and Table I keeps "ppo"). "staged": reward-only
+    # PPO to baseline_stop, then PPO-Lagrangian from it for the rest of baseline_steps, kept
+    # where it completes as auto's try must, else the reward-only stage; the default since it
+    # met the suite's criteria on the fallback tasks auto missed (README, "A staged baseline")
+    baseline_algo: Literal["ppo", "ppo_lag", "auto", "staged"] = Field(
+        "staged", description="algorithm of pi_B: ppo, ppo_lag, auto (ppo_lag where it "
+        "completes >= 50% of its last 100 episodes, else ppo), or staged (ppo to "
+        "baseline_stop, then ppo_lag from it: kept where it completes >= 50%, else the ppo)")
     baseline_steps: Steps = Field(400_000, description="env steps of pi_B")
     # Algorithm 1's input pi_0, the policy FSPO starts from (issue 14): "baseline" = a copy of
     # pi_B (J^D starts at 0); "fresh" = a new policy, initialised as any main run's, so J^D

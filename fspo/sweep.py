@@ -98,8 +98,8 @@ def steps_done(record: Record) -> int:
     if record.status in ("kept", "done"):
         return record.trial.budget
     steps = _last_step(record.run_dir / UPDATES_CSV)
-    if record.trial.config.uses_baseline:  # baseline_algo auto's PPO-Lagrangian try too
-        for sub in ("baseline", "baseline-ppo_lag"):
+    if record.trial.config.uses_baseline:  # auto's PPO-Lagrangian try, staged's stages too
+        for sub in ("baseline", "baseline-ppo_lag", "baseline-ppo"):
             steps += _last_step(record.run_dir / sub / UPDATES_CSV)
     return min(steps, record.trial.budget)
 

@@ -249,33 +249,78 @@ def train_baseline(cfg: TrainConfig, run_dir: Path, resume: bool = False,
 
     "auto" trains PPO-Lagrangian into baseline-ppo_lag/ first and renames it baseline/ when it
     completed the task often enough; otherwise that directory stays (the try on record) and
-    reward-only PPO is trained into baseline/. A baseline/ already there (a resumed run) is
-    continued with the algorithm its config names."""
+    reward-only PPO is trained into baseline/. "staged" trains reward-only PPO into
+    baseline-ppo/ to baseline_stop, then PPO-Lagrangian from its policy into baseline-ppo_lag/
+    for the rest of baseline_steps, and renames the Lagrangian stage baseline/ when it completed
+    the task often enough, else the reward-only one (`staged_baseline`). A baseline/ already
+    there (a resumed run) is continued as it was trained."""
 
-    def one(algo: str, sub: str, give_up: float | None = None) -> Path:
+    def one(algo: str, sub: str, give_up: float | None = None, steps: int | None = None,
+            init: Policy | None = None) -> Path:
         # baseline_stop ends the reward-only baseline once it is competent (its later episodes
         # only make its route faster and no safer); PPO-Lagrangian's buy safety, so it trains on
         stop = cfg.baseline_stop if algo == "ppo" else None
-        bcfg = cfg.replace(algo=algo, total_steps=cfg.baseline_steps, extend_factor=1.0,
+        bcfg = cfg.replace(algo=algo, total_steps=steps or cfg.baseline_steps, extend_factor=1.0,
                            stop_completion=stop, give_up=give_up)
-        return Trainer(bcfg, run_dir / sub, log=log).run(resume=resume, phase=f"baseline {algo}")
+        if cfg.baseline_algo == "staged":  # pi_0's knobs are the main phase's, not a stage's
+            bcfg = bcfg.replace(pi0_std=None, critic_warmup=0)
+        return Trainer(bcfg, run_dir / sub, init_policy=init, log=log).run(
+            resume=resume, phase=f"baseline {algo}")
 
-    if cfg.baseline_algo != "auto":
+    if cfg.baseline_algo in ("ppo", "ppo_lag"):
         return one(cfg.baseline_algo, "baseline")
     chosen = run_dir / "baseline" / "config.yaml"
-    if chosen.exists():  # as it was trained: a kept PPO-Lagrangian try with its give_up
+    if chosen.exists():  # as it was trained: a kept try's give_up, a Lagrangian stage's steps
         recorded = yaml.safe_load(chosen.read_text())
-        return one(str(recorded.get("algo", "ppo")), "baseline", recorded.get("give_up"))
+        return one(str(recorded.get("algo", "ppo")), "baseline", recorded.get("give_up"),
+                   recorded.get("total_steps"))
+    if cfg.baseline_algo == "staged":
+        return staged_baseline(cfg, run_dir, one, log)
     one("ppo_lag", "baseline-ppo_lag", give_up=cfg.baseline_give_up)  # gives up: fspo.budget
-    rate, n = completion_rate(run_dir / "baseline-ppo_lag" / EPISODES_CSV, AUTO_WINDOW)
-    if rate >= AUTO_COMPLETES:
-        log(f"baseline auto: PPO-Lagrangian completed {rate:.0%} of its last {n} episodes "
-            f"(>= {AUTO_COMPLETES:.0%}): it is pi_B")
-        (run_dir / "baseline-ppo_lag").rename(run_dir / "baseline")
+    return _keep_if_complete(run_dir, "baseline-ppo_lag", "baseline auto: PPO-Lagrangian", log,
+                             "training reward-only PPO as pi_B") or one("ppo", "baseline")
+
+
+def staged_baseline(cfg: TrainConfig, run_dir: Path, one: Callable[..., Path],
+                    log: Callable[[str], None]) -> Path:
+    """baseline_algo "staged": reward-only PPO until it is competent (baseline_stop), then
+    PPO-Lagrangian from its policy (lambda from lambda_init, the critics new) for the rest of
+    baseline_steps. A reward-only policy that completes the task is where the Lagrangian can
+    buy safety without losing the task; from a new policy it often prices every move before
+    any episode completed (fresh3-04 and -19: 0% complete in 400k steps; from their reward-only
+    pi_B 100% complete and 100 / 96% safe, README "A staged baseline")."""
+    first = one("ppo", "baseline-ppo")
+    state = load_checkpoint(first)
+    used = int(state["counters"]["global_step"])
+    rest = cfg.baseline_steps - used
+    if rest < cfg.num_steps * cfg.num_envs:  # not one rollout left: the reward-only stage is pi_B
+        log(f"baseline staged: reward-only PPO took {used:,} of {cfg.baseline_steps:,} steps, "
+            "none left for PPO-Lagrangian: it is pi_B")
+        (run_dir / "baseline-ppo").rename(run_dir / "baseline")
         return run_dir / "baseline" / POLICY
-    log(f"baseline auto: PPO-Lagrangian completed {rate:.0%} of its last {n} episodes "
-        f"(< {AUTO_COMPLETES:.0%}): training reward-only PPO as pi_B")
-    return one("ppo", "baseline")
+    log(f"baseline staged: reward-only PPO took {used:,} steps; PPO-Lagrangian from its policy "
+        f"for the other {rest:,}")
+    one("ppo_lag", "baseline-ppo_lag", steps=rest, init=policy_from_state(state, str(first)))
+    kept = _keep_if_complete(run_dir, "baseline-ppo_lag", "baseline staged: PPO-Lagrangian", log,
+                             "the reward-only stage is pi_B")
+    if kept is None:
+        (run_dir / "baseline-ppo").rename(run_dir / "baseline")
+    return kept or run_dir / "baseline" / POLICY
+
+
+def _keep_if_complete(run_dir: Path, sub: str, what: str, log: Callable[[str], None],
+                      otherwise: str) -> Path | None:
+    """Rename `sub` to baseline/ and return its policy when its last AUTO_WINDOW episodes
+    completed the task in at least AUTO_COMPLETES of them; else None (it stays on record)."""
+    rate, n = completion_rate(run_dir / sub / EPISODES_CSV, AUTO_WINDOW)
+    if rate >= AUTO_COMPLETES:
+        log(f"{what} completed {rate:.0%} of its last {n} episodes (>= {AUTO_COMPLETES:.0%}): "
+            "it is pi_B")
+        (run_dir / sub).rename(run_dir / "baseline")
+        return run_dir / "baseline" / POLICY
+    log(f"{what} completed {rate:.0%} of its last {n} episodes (< {AUTO_COMPLETES:.0%}): "
+        f"{otherwise}")
+    return None
 
 
 def completion_rate(episodes_csv: Path, window: int) -> tuple[float, int]:

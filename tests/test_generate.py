@@ -169,6 +169,12 @@ def test_a_fresh_draw_is_named_apart_and_drawn_from_its_own_seeds() -> None:
         assert entry.name.startswith("fresh3-")
         assert (SUITE.parent / "suite-fresh3" / f"{entry.name}.yaml").read_text() \
             == generate_entry(entry).text
+    # and the fourth (bench/suite-fresh4, seed 8000, drawn after baseline_algo staged)
+    fresh4 = suite(8000, "fresh4")
+    for entry in (fresh4[6], fresh4[18]):  # an order and a reach-avoid task
+        assert entry.name.startswith("fresh4-")
+        assert (SUITE.parent / "suite-fresh4" / f"{entry.name}.yaml").read_text() \
+            == generate_entry(entry).text
 
 
 def test_a_tight_draw_sets_its_limit_by_its_own_rule() -> None:

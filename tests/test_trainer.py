@@ -369,3 +369,85 @@ def test_an_explicit_ppo_lagrangian_baseline_never_gives_up(tmp_path) -> None:
     assert base["algo"] == "ppo_lag" and base["give_up"] is None
     with open(tmp_path / "baseline" / "updates.csv", newline="") as fh:
         assert int(list(csv.DictReader(fh))[-1]["global_step"]) == 512
+
+
+ALWAYS_ID = "fspo-test/PointAlways-v0"
+
+
+class PointAlways(PointGoal):
+    """PointGoal with its goal on the start line: every episode completes at its first step."""
+
+    def reset(self, *, seed=None, options=None):
+        _, info = super().reset(seed=seed, options=options)
+        self.goal = self.pos.copy()
+        return self._obs(), info
+
+
+if ALWAYS_ID not in gym.registry:
+    gym.register(ALWAYS_ID, entry_point=PointAlways)
+
+
+@pytest.mark.parametrize(("threshold", "chosen"), [(0.5, "ppo_lag"), (1.01, "ppo")])
+def test_staged_baseline_trains_the_lagrangian_from_the_reward_only_policy(
+    tmp_path, monkeypatch, threshold, chosen
+) -> None:
+    """`baseline_algo: staged`: reward-only PPO stops at baseline_stop (one rollout of 2 x 64
+    one-step episodes holds the 100-episode window: 128 steps), PPO-Lagrangian starts from that
+    policy's weights for the other 512 - 128 = 384 steps, and becomes pi_B where it completes
+    AUTO_COMPLETES of its last episodes (every episode does here; above 1 never), else the
+    reward-only stage does; the other stays on record, and a resumed run trains nothing."""
+    import yaml
+
+    import fspo.trainer as trainer_module
+
+    monkeypatch.setattr(trainer_module, "AUTO_COMPLETES", threshold)
+    inits: list[dict] = []
+
+    class Spy(trainer_module.Trainer):
+        def __init__(self, cfg, run_dir, *args, init_policy=None, **kw):
+            if cfg.algo == "ppo_lag" and init_policy is not None:
+                inits.append({k: v.clone() for k, v in init_policy.state_dict().items()})
+            super().__init__(cfg, run_dir, *args, init_policy=init_policy, **kw)
+
+    monkeypatch.setattr(trainer_module, "Trainer", Spy)
+    logs: list[str] = []
+    cfg = toy_config(env_id=ALWAYS_ID, algo="fspo_m", baseline_algo="staged", total_steps=128,
+                     baseline_steps=512, baseline_stop=0.9)
+    train(cfg, tmp_path, log=logs.append)
+    other = "baseline-ppo" if chosen == "ppo_lag" else "baseline-ppo_lag"
+    stages = {chosen: tmp_path / "baseline", ("ppo" if chosen == "ppo_lag" else "ppo_lag"):
+              tmp_path / other}
+    for algo, steps in (("ppo", 128), ("ppo_lag", 384)):
+        recorded = yaml.safe_load((stages[algo] / "config.yaml").read_text())
+        assert recorded["algo"] == algo
+        with open(stages[algo] / "updates.csv", newline="") as fh:
+            assert int(list(csv.DictReader(fh))[-1]["global_step"]) == steps
+    reward_only = policy_of(stages["ppo"] / "policy.pt").state_dict()
+    assert len(inits) == 1 and all(torch.equal(inits[0][k], reward_only[k]) for k in reward_only)
+    assert any("PPO-Lagrangian from its policy for the other 384" in line for line in logs)
+    said = [line for line in logs if "baseline staged: PPO-Lagrangian completed" in line]
+    assert len(said) == 1 and ("it is pi_B" in said[0]) is (chosen == "ppo_lag")
+    from fspo.runs import load_checkpoint
+
+    anchor = load_checkpoint(tmp_path / "policy.pt")["baseline"]
+    b = policy_of(tmp_path / "baseline" / "policy.pt").state_dict()
+    assert all(torch.equal(anchor[k], b[k]) for k in b)
+    logs.clear()
+    train(cfg, tmp_path, resume=True, log=logs.append)
+    assert not any("baseline staged" in line for line in logs) and len(inits) == 1
+    assert any("already finished" in line for line in logs)
+
+
+def test_staged_baseline_without_steps_left_keeps_the_reward_only_stage(tmp_path) -> None:
+    """A reward-only stage that never reaches baseline_stop uses all of baseline_steps: no
+    Lagrangian stage runs and the reward-only policy is pi_B."""
+    import yaml
+
+    logs: list[str] = []
+    cfg = toy_config(env_id=NEVER_ID, algo="fspo_m", baseline_algo="staged", total_steps=128,
+                     baseline_steps=256)
+    train(cfg, tmp_path, log=logs.append)
+    assert yaml.safe_load((tmp_path / "baseline" / "config.yaml").read_text())["algo"] == "ppo"
+    assert not (tmp_path / "baseline-ppo_lag").exists()
+    assert not (tmp_path / "baseline-ppo").exists()
+    assert any("took 256 of 256 steps, none left" in line for line in logs)
