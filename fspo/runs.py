@@ -187,7 +187,8 @@ class MetricsCSV:
         path = Path(path)
         if not path.exists():
             return
-        lines = path.read_text().splitlines(keepends=True)
+        with open(path, newline="") as fh:  # the csv module's \r\n kept, as appended later
+            lines = fh.read().splitlines(keepends=True)
         atomic_write_bytes(path, "".join(lines[: 1 + keep_rows]).encode())
 
 

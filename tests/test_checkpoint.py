@@ -180,3 +180,14 @@ def test_resume_of_a_run_killed_before_its_first_checkpoint_starts_clean(tmp_pat
     assert ((tmp_path / "full" / "episodes.csv").read_text()
             == (tmp_path / "crash" / "episodes.csv").read_text())
 
+
+
+def test_cutting_a_metrics_csv_back_keeps_its_line_endings(tmp_path):
+    """A resumed run's CSV is cut back to the checkpoint's rows, then appended to by the csv
+    module (\\r\\n): the rows kept keep their own \\r\\n, so the file is one run's bytes."""
+    from fspo.runs import MetricsCSV
+
+    path = tmp_path / "episodes.csv"
+    path.write_bytes(b"a,b\r\n1,2\r\n3,4\r\n5,6\r\n")
+    MetricsCSV.truncate(path, 2)
+    assert path.read_bytes() == b"a,b\r\n1,2\r\n3,4\r\n"
