@@ -4,7 +4,8 @@ Fig. 4: return and cost per episode; Fig. 5: mu / nu with return and cost; Fig. 
 divergence cost (discounted D per episode) and nu. Episode curves are smoothed with a moving
 average over `window` episodes; x is env steps. A run that trained its own baseline
 (`RUN/baseline/`) is drawn from the baseline's first step, its FSPO phase shifted by the
-baseline's steps (a dotted line marks the switch), so that runs compare at equal env steps.
+baseline's steps (a dotted line marks the switch), so that runs compare at equal env steps;
+a staged baseline is drawn stage by stage, its reward-only stage first (`baseline_phases`).
 Multipliers are drawn only for the algorithms that use them (PPO-Lagrangian's lambda on the mu
 panel).
 
@@ -20,6 +21,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+import yaml
 
 from fspo.config import VARIANTS
 from fspo.runs import read_csv
@@ -55,8 +57,6 @@ def load_run(run_dir: Path) -> tuple[dict[str, list[float]], dict[str, list[floa
 
 def run_algo(run_dir: Path) -> str:
     """The run's algorithm from its config.yaml ("" when unknown)."""
-    import yaml
-
     try:
         cfg = yaml.safe_load((run_dir / "config.yaml").read_text())
     except (OSError, yaml.YAMLError):
@@ -64,27 +64,55 @@ def run_algo(run_dir: Path) -> str:
     return str(cfg.get("algo", "")) if isinstance(cfg, dict) else ""
 
 
-def with_baseline(run_dir: Path) -> tuple[dict, dict, float | None]:
-    """Episodes and updates of a run, preceded by its own baseline's (x shifted), and the step
-    at which the main phase starts (None without a baseline)."""
-    ep, up = load_run(run_dir)
+def baseline_phases(run_dir: Path) -> list[Path]:
+    """The run's own pi_B phases in the order they trained: baseline/ alone, or for
+    `baseline_algo: staged` its reward-only stage and then its Lagrangian stage (whichever of
+    the two is baseline/, the other on record beside it); auto's discarded try is not drawn."""
     base = run_dir / "baseline"
     if not (base / "episodes.csv").exists() or not (base / "updates.csv").exists():
+        return []
+    try:
+        recorded = yaml.safe_load((base / "config.yaml").read_text())
+    except (OSError, yaml.YAMLError):
+        recorded = None
+    if not isinstance(recorded, dict) or recorded.get("baseline_algo") != "staged":
+        return [base]
+    before, after = run_dir / "baseline-ppo", run_dir / "baseline-ppo_lag"
+    phases = [before, base] if recorded.get("algo") == "ppo_lag" else [base, after]
+    return [d for d in phases if (d / "episodes.csv").exists() and (d / "updates.csv").exists()]
+
+
+def with_baseline(run_dir: Path) -> tuple[dict, dict, float | None]:
+    """Episodes and updates of a run, preceded by its own baseline's phases (x shifted by the
+    steps before each), and the step at which the main phase starts (None without a
+    baseline)."""
+    phases = baseline_phases(run_dir)
+    if not phases:
+        ep, up = load_run(run_dir)
         return ep, up, None
-    b_ep, b_up = load_run(base)
-    shift = float(b_up["global_step"][-1]) if b_up.get("global_step") else 0.0
-
-    def join(b: dict, m: dict, keys: tuple[str, ...]) -> dict:
-        # either side may have no rows yet (a short run in which no episode ended)
-        nb, nm = len(b.get("global_step", [])), len(m.get("global_step", []))
-        out = {k: list(b.get(k, [np.nan] * nb)) + list(m.get(k, [np.nan] * nm))
-               for k in keys if k in b or k in m}
-        out["global_step"] = (list(b.get("global_step", []))
-                              + [x + shift for x in m.get("global_step", [])])
-        return out
-
     ep_keys = ("return", "cost", "safe", "success", "discounted_div")
-    return (join(b_ep, ep, ep_keys), join(b_up, up, ("mu", "nu", "lambda")), shift)
+    ep_all: dict[str, list[float]] = {}
+    up_all: dict[str, list[float]] = {}
+    shift = 0.0
+    for phase in [*phases, run_dir]:
+        ep, up = load_run(phase)
+        _append(ep_all, ep, ep_keys, shift)
+        _append(up_all, up, ("mu", "nu", "lambda"), shift)
+        if phase != run_dir:
+            shift += float(up["global_step"][-1]) if up.get("global_step") else 0.0
+    return ep_all, up_all, shift
+
+
+def _append(into: dict[str, list[float]], rows: dict, keys: tuple[str, ...],
+            shift: float) -> None:
+    # either side may have no rows yet (a short run in which no episode ended); a column one
+    # phase lacks is nan there
+    before = len(into.get("global_step", []))
+    n = len(rows.get("global_step", []))
+    for k in keys:
+        if k in rows or k in into:
+            into.setdefault(k, [np.nan] * before).extend(rows.get(k, [np.nan] * n))
+    into.setdefault("global_step", []).extend(x + shift for x in rows.get("global_step", []))
 
 
 PANELS = (

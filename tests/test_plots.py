@@ -75,3 +75,32 @@ def test_a_panel_whose_curves_spread_over_orders_of_magnitude_goes_symlog() -> N
     marked.axvline(0.5)
     assert scale_for_spread(marked) == "linear"
     plt.close(fig)
+
+
+def _stage(d: Path, steps: tuple[int, int], algo: str, baseline_algo: str) -> None:
+    write(d, [f"{steps[0]},-5,9,0,0,0"], [f"{steps[1]},nan,nan,0.5"])
+    (d / "config.yaml").write_text(f"algo: {algo}\nbaseline_algo: {baseline_algo}\n")
+
+
+def test_a_staged_baseline_is_drawn_stage_by_stage(tmp_path: Path) -> None:
+    """`baseline_algo: staged`: the reward-only stage (12 steps), then the Lagrangian stage (24),
+    then the main phase, each shifted by the steps before it: whichever stage is pi_B. Auto's
+    discarded try (baseline-ppo_lag beside a reward-only baseline/) is not drawn."""
+    kept_lag = tmp_path / "kept_lag"
+    _stage(kept_lag / "baseline-ppo", (10, 12), "ppo", "staged")
+    _stage(kept_lag / "baseline", (20, 24), "ppo_lag", "staged")
+    kept_ppo = tmp_path / "kept_ppo"
+    _stage(kept_ppo / "baseline", (10, 12), "ppo", "staged")
+    _stage(kept_ppo / "baseline-ppo_lag", (20, 24), "ppo_lag", "staged")
+    for run in (kept_lag, kept_ppo):
+        write(run, ["5,-3,2,1,1,0.5"], ["6,0.9,0.5,0"], "fspo_m")
+        ep, up, switch = with_baseline(run)
+        assert switch == 12 + 24
+        assert ep["global_step"] == [10, 12 + 20, 36 + 5]
+        assert up["global_step"] == [12, 36, 42] and up["mu"][2] == 0.9
+    auto = tmp_path / "auto"
+    _stage(auto / "baseline-ppo_lag", (20, 24), "ppo_lag", "auto")
+    _stage(auto / "baseline", (10, 12), "ppo", "auto")
+    write(auto, ["5,-3,2,1,1,0.5"], ["6,0.9,0.5,0"], "fspo_m")
+    ep, _, switch = with_baseline(auto)
+    assert switch == 12 and ep["global_step"] == [10, 17]
