@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import csv
 import math
+from pathlib import Path
 
 import gymnasium as gym
 import numpy as np
@@ -294,14 +295,21 @@ def test_auto_baseline_keeps_ppo_lagrangian_only_where_it_completes(
     assert (tmp_path / "baseline-ppo_lag").exists() is (chosen == "ppo")  # the try on record
     said = [line for line in logs if "baseline auto" in line]
     assert len(said) == 1 and ("it is pi_B" in said[0]) is (chosen == "ppo_lag")
+    assert_anchored_to_baseline_and_resumes_as_is(cfg, tmp_path, "baseline auto")
+
+
+def assert_anchored_to_baseline_and_resumes_as_is(cfg: TrainConfig, run: Path,
+                                                  marker: str) -> None:
+    """The main run's pi_B is baseline/'s policy, and resuming the finished run trains nothing
+    again: no log line with `marker`, the main phase already finished."""
     from fspo.runs import load_checkpoint
 
-    anchor = load_checkpoint(tmp_path / "policy.pt")["baseline"]
-    b = policy_of(tmp_path / "baseline" / "policy.pt").state_dict()
+    anchor = load_checkpoint(run / "policy.pt")["baseline"]
+    b = policy_of(run / "baseline" / "policy.pt").state_dict()
     assert all(torch.equal(anchor[k], b[k]) for k in b)
-    logs.clear()
-    train(cfg, tmp_path, resume=True, log=logs.append)
-    assert not any("baseline auto" in line for line in logs)
+    logs: list[str] = []
+    train(cfg, run, resume=True, log=logs.append)
+    assert not any(marker in line for line in logs)
     assert any("already finished" in line for line in logs)
 
 
@@ -427,15 +435,8 @@ def test_staged_baseline_trains_the_lagrangian_from_the_reward_only_policy(
     assert any("PPO-Lagrangian from its policy for the other 384" in line for line in logs)
     said = [line for line in logs if "baseline staged: PPO-Lagrangian completed" in line]
     assert len(said) == 1 and ("it is pi_B" in said[0]) is (chosen == "ppo_lag")
-    from fspo.runs import load_checkpoint
-
-    anchor = load_checkpoint(tmp_path / "policy.pt")["baseline"]
-    b = policy_of(tmp_path / "baseline" / "policy.pt").state_dict()
-    assert all(torch.equal(anchor[k], b[k]) for k in b)
-    logs.clear()
-    train(cfg, tmp_path, resume=True, log=logs.append)
-    assert not any("baseline staged" in line for line in logs) and len(inits) == 1
-    assert any("already finished" in line for line in logs)
+    assert_anchored_to_baseline_and_resumes_as_is(cfg, tmp_path, "baseline staged")
+    assert len(inits) == 1  # the resume started no Lagrangian stage
 
 
 def test_staged_baseline_without_steps_left_keeps_the_reward_only_stage(tmp_path) -> None:
