@@ -53,13 +53,13 @@ def main() -> None:
     if args.out.exists():
         sys.exit(f"{args.out} exists: name a new directory")
     if before["algo"] == "ppo":  # auto's fallback: the same reward-only stage
-        shutil.copytree(args.run / "baseline", args.out / "baseline-ppo")
+        shutil.copytree(args.run / runs.BASELINE_DIR, args.out / runs.PPO_DIR)
     # the copied stage was recorded with baseline_algo auto, the only field that differs
     runs.FREE_ON_RESUME = (*runs.FREE_ON_RESUME, "baseline_algo")
     train_baseline(cfg, args.out, resume=True, log=lambda s: print(s, flush=True))
     pi_b = last_window(args.run / "baseline" / "episodes.csv")
     print(f"{args.run} pi_B ({before['algo']}): {pi_b}")
-    for sub in ("baseline-ppo", "baseline-ppo_lag", "baseline"):
+    for sub in (runs.PPO_DIR, runs.LAG_DIR, runs.BASELINE_DIR):
         if (args.out / sub).exists():
             algo = yaml.safe_load((args.out / sub / "config.yaml").read_text())["algo"]
             print(f"{args.out / sub} ({algo}): {last_window(args.out / sub / 'episodes.csv')}")

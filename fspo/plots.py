@@ -24,7 +24,7 @@ import numpy as np
 import yaml
 
 from fspo.config import VARIANTS
-from fspo.runs import read_csv
+from fspo.runs import LAG_DIR, PPO_DIR, read_csv
 from fspo.runset import Group, RunSetError, find_runs, group_runs, is_run
 from fspo.runset import load_run as load_run_record
 
@@ -77,7 +77,7 @@ def baseline_phases(run_dir: Path) -> list[Path]:
         recorded = None
     if not isinstance(recorded, dict) or recorded.get("baseline_algo") != "staged":
         return [base]
-    before, after = run_dir / "baseline-ppo", run_dir / "baseline-ppo_lag"
+    before, after = run_dir / PPO_DIR, run_dir / LAG_DIR
     phases = [before, base] if recorded.get("algo") == "ppo_lag" else [base, after]
     return [d for d in phases if (d / "episodes.csv").exists() and (d / "updates.csv").exists()]
 

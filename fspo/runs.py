@@ -32,6 +32,10 @@ class TrainError(ValueError):
 
 
 EPISODES_CSV, UPDATES_CSV = "episodes.csv", "updates.csv"
+# a run's own pi_B (fspo.trainer.train_baseline): baseline/ is pi_B; auto's PPO-Lagrangian try
+# and staged's Lagrangian stage train in LAG_DIR, staged's reward-only stage in PPO_DIR, and the
+# one not kept stays there on record
+BASELINE_DIR, PPO_DIR, LAG_DIR = "baseline", "baseline-ppo", "baseline-ppo_lag"
 # config fields a resumed run may change: the budget, and how envs are spread over processes
 # (the same results either way, tests/test_vector.py)
 FREE_ON_RESUME = ("total_steps", "vector", "num_workers")

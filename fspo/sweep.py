@@ -36,7 +36,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from fspo.runs import POLICY, UPDATES_CSV, atomic_write_bytes
+from fspo.runs import BASELINE_DIR, LAG_DIR, POLICY, PPO_DIR, UPDATES_CSV, atomic_write_bytes
 from fspo.runset import SETTING_FILE
 from fspo.sweepfile import Sweep, Trial, trial_cpus
 
@@ -99,7 +99,7 @@ def steps_done(record: Record) -> int:
         return record.trial.budget
     steps = _last_step(record.run_dir / UPDATES_CSV)
     if record.trial.config.uses_baseline:  # auto's PPO-Lagrangian try, staged's stages too
-        for sub in ("baseline", "baseline-ppo_lag", "baseline-ppo"):
+        for sub in (BASELINE_DIR, LAG_DIR, PPO_DIR):
             steps += _last_step(record.run_dir / sub / UPDATES_CSV)
     return min(steps, record.trial.budget)
 

@@ -29,6 +29,8 @@ from fspo.runlog import RunLogger
 from fspo.runs import (
     CHECKPOINT,
     EPISODES_CSV,
+    LAG_DIR,
+    PPO_DIR,
     POLICY,
     CheckpointError,
     TrainError,
@@ -276,8 +278,8 @@ def train_baseline(cfg: TrainConfig, run_dir: Path, resume: bool = False,
                    recorded.get("total_steps"))
     if cfg.baseline_algo == "staged":
         return staged_baseline(cfg, run_dir, one, log)
-    one("ppo_lag", "baseline-ppo_lag", give_up=cfg.baseline_give_up)  # gives up: fspo.budget
-    return _keep_if_complete(run_dir, "baseline-ppo_lag", "baseline auto: PPO-Lagrangian", log,
+    one("ppo_lag", LAG_DIR, give_up=cfg.baseline_give_up)  # gives up: fspo.budget
+    return _keep_if_complete(run_dir, LAG_DIR, "baseline auto: PPO-Lagrangian", log,
                              "training reward-only PPO as pi_B") or one("ppo", "baseline")
 
 
@@ -289,22 +291,22 @@ def staged_baseline(cfg: TrainConfig, run_dir: Path, one: Callable[..., Path],
     buy safety without losing the task; from a new policy it often prices every move before
     any episode completed (fresh3-04 and -19: 0% complete in 400k steps; from their reward-only
     pi_B 100% complete and 100 / 96% safe, README "A staged baseline")."""
-    first = one("ppo", "baseline-ppo")
+    first = one("ppo", PPO_DIR)
     state = load_checkpoint(first)
     used = int(state["counters"]["global_step"])
     rest = cfg.baseline_steps - used
     if rest < cfg.num_steps * cfg.num_envs:  # not one rollout left: the reward-only stage is pi_B
         log(f"baseline staged: reward-only PPO took {used:,} of {cfg.baseline_steps:,} steps, "
             "none left for PPO-Lagrangian: it is pi_B")
-        (run_dir / "baseline-ppo").rename(run_dir / "baseline")
+        (run_dir / PPO_DIR).rename(run_dir / "baseline")
         return run_dir / "baseline" / POLICY
     log(f"baseline staged: reward-only PPO took {used:,} steps; PPO-Lagrangian from its policy "
         f"for the other {rest:,}")
-    one("ppo_lag", "baseline-ppo_lag", steps=rest, init=policy_from_state(state, str(first)))
-    kept = _keep_if_complete(run_dir, "baseline-ppo_lag", "baseline staged: PPO-Lagrangian", log,
+    one("ppo_lag", LAG_DIR, steps=rest, init=policy_from_state(state, str(first)))
+    kept = _keep_if_complete(run_dir, LAG_DIR, "baseline staged: PPO-Lagrangian", log,
                              "the reward-only stage is pi_B")
     if kept is None:
-        (run_dir / "baseline-ppo").rename(run_dir / "baseline")
+        (run_dir / PPO_DIR).rename(run_dir / "baseline")
     return kept or run_dir / "baseline" / POLICY
 
 
