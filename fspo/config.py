@@ -264,6 +264,12 @@ class TrainConfig(BaseModel):
     # cost.limit, see the arena README), "discounted" = sum_t gamma^t c_t (the paper's J^C)
     cost_measure: Literal["episode", "discounted"] = Field(
         "episode", description="what J^C measures")
+    # how many episodes J^C and J^D average at least (fspo.stats.EpisodeWindow): the latest
+    # rollout's, topped up with the phase's most recent earlier ones; null = the latest
+    # rollout's alone. Measured at 20 on reach_avoid's six seeds and not kept (README, "A
+    # steadier J estimate"): the steadier estimate pushed harder and completed less.
+    j_episodes: Count | None = Field(None, description="episodes that J^C and J^D average at "
+                                     "least (null: the latest rollout's only)")
     # Multipliers (eqs. 18-21). The algo suffix picks the rule: _m manual, _n learned.
     # The violation J - h enters them divided by max(h, 1) (trainer.limit_scale) and clipped to
     # [-violation_clip, violation_clip] (0 = no clip; trainer.relative_violation says why).
@@ -523,7 +529,7 @@ def settings_of(items: Iterable[str]) -> tuple[dict[str, Any], dict[str, str]]:
 # shape, same shaping), not with today's defaults.
 RECORDED_BEFORE = {
     "distance": "euclidean", "guide": False, "violation_clip": 0.0, "projection_hinge": False,
-    "proj_keep_reward": False, "proj_cost_cut": None,
+    "proj_keep_reward": False, "proj_cost_cut": None, "j_episodes": None,
 }
 
 

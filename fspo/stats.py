@@ -16,6 +16,8 @@ from __future__ import annotations
 from collections import deque
 from typing import Any
 
+import numpy as np
+
 
 class EpisodeStats:
     def __init__(self, window: int) -> None:
@@ -65,3 +67,37 @@ class EpisodeStats:
             self.recent.append((bool(r[0]), bool(r[1]), int(visits), int(length)))
         self.episodes = int(state["episodes"])
         self.all_success, self.all_safe = int(state["all_success"]), int(state["all_safe"])
+
+
+class EpisodeWindow:
+    """The episodes a J estimate averages (TrainConfig.j_episodes): every episode that ended in
+    the latest rollout, topped up with the most recent earlier ones of the phase to at least
+    `least` (None: the latest rollout's alone, the estimate before). A rollout of 2048 steps
+    ends 3-7 of reach_avoid's 300-600-step episodes, and one collision-heavy episode costs ten
+    times a clean one, so such a mean swings by an order of magnitude from one update to the
+    next; OmniSafe's Lagrangian, CPO and FOCOPS read the mean cost of the last 50 episodes
+    (`register_key('Metrics/EpCost', window_length=50)`). Where a rollout ends `least` episodes
+    or more the estimate is the old one exactly.
+
+    Each episode is a tuple of values (J^C's and J^D's, say); `mean` is per position."""
+
+    def __init__(self, least: int | None) -> None:
+        self.least = least
+        self.kept: list[tuple[float, ...]] = []  # the last `least` episodes, oldest first
+
+    def add(self, values: list[tuple[float, ...]]) -> tuple[float, ...] | None:
+        """Take the episodes that ended in a rollout; the means over the window, or None when
+        none ended (the caller keeps its previous estimate: the window has not changed)."""
+        if not values:
+            return None
+        window = values
+        if self.least is not None:
+            window = (self.kept + values)[-max(self.least, len(values)):]
+            self.kept = window[-self.least:]
+        return tuple(float(np.mean([v[i] for v in window])) for i in range(len(window[0])))
+
+    def state_dict(self) -> list[list[float]]:
+        return [list(v) for v in self.kept]
+
+    def load_state_dict(self, state: list[list[float]] | None) -> None:
+        self.kept = [tuple(float(x) for x in v) for v in (state or [])]

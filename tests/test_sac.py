@@ -123,7 +123,9 @@ def ended(cost: float) -> Collected:
 
 
 def test_the_multiplier_rises_above_the_limit_and_falls_below_it():
-    agent = sac_agent(h_c=10.0, lambda_lr=0.05, lambda_init=0.0, violation_clip=1.0)
+    # j_episodes null: J^C is each call's one episode (the window is tested below)
+    agent = sac_agent(h_c=10.0, lambda_lr=0.05, lambda_init=0.0, violation_clip=1.0,
+                      j_episodes=None)
     seen = []
     for cost in (15.0, 30.0, 12.0, 5.0, 0.0, 0.0):
         metrics = agent.update(ended(cost))
@@ -143,3 +145,13 @@ def test_without_an_episode_end_the_last_estimate_stands():
     assert agent.update(none_ended)["J_C"] == 4.0  # before any end: the running cost
     agent.update(ended(20.0))
     assert agent.update(none_ended)["J_C"] == 20.0
+
+
+def test_j_c_averages_the_last_j_episodes_across_calls():
+    agent = sac_agent(h_c=10.0, j_episodes=3)
+    # one episode per call: 6, then (6+12)/2, (6+12+30)/3, then the last three (12+30+0)/3
+    assert [agent.update(ended(c))["J_C"] for c in (6.0, 12.0, 30.0, 0.0)] == [6, 9, 16, 14]
+    state = agent.state_dict()
+    again = sac_agent(h_c=10.0, j_episodes=3)
+    again.load_state_dict(state)
+    assert again.update(ended(3.0))["J_C"] == agent.update(ended(3.0))["J_C"] == 11.0

@@ -43,6 +43,7 @@ from fspo.collector import Collected, EnvStep
 from fspo.config import TrainConfig
 from fspo.networks import Policy, QNetwork, gaussian_log_prob
 from fspo.replay import ReplayBatch, ReplayBuffer
+from fspo.stats import EpisodeWindow
 
 LOG_2 = math.log(2.0)
 NAN = float("nan")
@@ -101,15 +102,18 @@ def polyak_update(targets: Iterable[torch.Tensor], sources: Iterable[torch.Tenso
         target.lerp_(source, tau)
 
 
-def episode_cost_estimate(previous: float | None, collected: Collected, measure: str) -> float:
+def episode_cost_estimate(previous: float | None, collected: Collected, measure: str,
+                          window: EpisodeWindow) -> float:
     """J^C as the on-policy families estimate it (fspo.algos.onpolicy): the mean cost of the
-    episodes that ended in this collect call (undiscounted for cost_measure "episode", the unit
-    of h_C; discounted for "discounted"); the previous estimate when none ended; before the
-    first ends, the mean cost so far of the episodes in progress (a lower bound)."""
-    rows = [end.row for end in collected.ended]
+    episodes that ended in this collect call, topped up with the most recent earlier ones to
+    the window's least (undiscounted for cost_measure "episode", the unit of h_C; discounted
+    for "discounted"); the previous estimate when none ended; before the first ends, the mean
+    cost so far of the episodes in progress (a lower bound)."""
     episodes = measure == "episode"
-    if rows:
-        return float(np.mean([r["cost" if episodes else "discounted_cost"] for r in rows]))
+    means = window.add([(end.row["cost" if episodes else "discounted_cost"],)
+                        for end in collected.ended])
+    if means is not None:
+        return means[0]
     if previous is not None:
         return previous
     running = collected.running_cost if episodes else collected.running_discounted_cost
@@ -154,6 +158,7 @@ class OffPolicyAgent:
         self.gradient_steps = 0
         self.owed = 0.0  # gradient steps due but not yet taken (fractional updates_per_step)
         self.j_c: float | None = None
+        self.j_window = EpisodeWindow(cfg.j_episodes)
         self.step_sums: dict[str, float] = {}  # this collect call's metrics, summed per step
         self.step_count = 0
 
@@ -274,7 +279,7 @@ class OffPolicyAgent:
         gradient steps (nan before the first)."""
         for end in collected.ended:
             end.row["discounted_div"] = 0.0  # no pi_B, so no divergence (as PPO without one)
-        self.j_c = episode_cost_estimate(self.j_c, collected, self.cfg.cost_measure)
+        self.j_c = episode_cost_estimate(self.j_c, collected, self.cfg.cost_measure, self.j_window)
         means = {key: value / self.step_count for key, value in self.step_sums.items()}
         self.step_sums, self.step_count = {}, 0
         metrics = {key: NAN for key in (
@@ -303,6 +308,7 @@ class OffPolicyAgent:
             "gradient_steps": self.gradient_steps,
             "owed": self.owed,
             "j_c": self.j_c,
+            "j_window": self.j_window.state_dict(),
         }
 
     def load_state_dict(self, state: dict[str, Any]) -> None:
@@ -316,3 +322,4 @@ class OffPolicyAgent:
         self.replay.load_state_dict(state["replay"])
         self.env_steps, self.gradient_steps = int(state["env_steps"]), int(state["gradient_steps"])
         self.owed, self.j_c = float(state["owed"]), state["j_c"]
+        self.j_window.load_state_dict(state.get("j_window"))  # none in a run recorded before

@@ -7,7 +7,8 @@ the normaliser, D(s)), builds the GAE batch, estimates J^C and J^D from the epis
 ended, and hands the batch to its family's update function (`improve`).
 
 J estimates (eqs. 12, 17-21): J^D is the mean discounted episode sum of D(s_t) over the
-episodes that ended during the rollout; J^C their mean undiscounted episode cost
+episodes that ended during the rollout, topped up with the phase's most recent earlier ones to
+at least `j_episodes` (fspo.stats.EpisodeWindow); J^C their mean undiscounted episode cost
 (cost_measure "episode", the unit of a task's cost.limit) or discounted sum ("discounted", the
 paper's definition). When no episode ended the previous estimate is kept; before the first
 episode ends, the mean sums so far of the episodes in progress: a lower bound, but in the
@@ -29,6 +30,7 @@ from fspo.buffer import Batch, ReturnScale, Rollout
 from fspo.collector import Collected, EnvStep
 from fspo.config import TrainConfig
 from fspo.networks import Critics, Policy, gaussian_entropy, gaussian_kl, gaussian_log_prob
+from fspo.stats import EpisodeWindow
 
 
 # the updates.csv columns of a policy update that a critic warm-up rollout leaves empty (nan)
@@ -95,6 +97,7 @@ class OnPolicyAgent:
         self.div_sums = DiscountedEpisodeSums(cfg.num_envs, cfg.gamma)
         self.j_c: float | None = None
         self.j_d: float | None = None
+        self.j_window = EpisodeWindow(cfg.j_episodes)
         self._finals: list[tuple[int, int, np.ndarray]] = []  # (t, env, final obs)
         self._norm: tuple[torch.Tensor, torch.Tensor, float] | None = None
         # rollouts left in which only the critics learn (cfg.critic_warmup): a run from a
@@ -184,11 +187,11 @@ class OnPolicyAgent:
     def estimate_j(self, collected: Collected) -> None:
         """J^C and J^D from the episodes that ended (module docstring)."""
         episodes = self.cfg.cost_measure == "episode"
-        rows = [end.row for end in collected.ended]
-        if rows:
-            key = "cost" if episodes else "discounted_cost"
-            self.j_c = float(np.mean([r[key] for r in rows]))
-            self.j_d = float(np.mean([r["discounted_div"] for r in rows]))
+        key = "cost" if episodes else "discounted_cost"
+        means = self.j_window.add([(end.row[key], end.row["discounted_div"])
+                                   for end in collected.ended])
+        if means is not None:
+            self.j_c, self.j_d = means
             return
         if self.j_c is None:
             running = collected.running_cost if episodes else collected.running_discounted_cost
@@ -273,6 +276,7 @@ class OnPolicyAgent:
             "baseline": None if self.baseline is None else self.baseline.state_dict(),
             "j_c": self.j_c,
             "j_d": self.j_d,
+            "j_window": self.j_window.state_dict(),
             "div_running": list(self.div_sums.running),
             "anchor": None if self.ratchet is None else self.ratchet.state_dict(),
             "warmup_left": self.warmup_left,
@@ -288,6 +292,7 @@ class OnPolicyAgent:
         if state.get("baseline") is not None and self.baseline is not None:
             self.baseline.load_state_dict(state["baseline"])
         self.j_c, self.j_d = state["j_c"], state["j_d"]
+        self.j_window.load_state_dict(state.get("j_window"))  # none in a run recorded before
         self.warmup_left = int(state.get("warmup_left", 0))  # none in a run recorded before
         if self.ratchet is not None and state.get("anchor") is not None:
             self.ratchet.load_state_dict(state["anchor"])
