@@ -44,11 +44,14 @@ def main() -> None:
     args = ap.parse_args()
     torch.set_num_threads(1)
     import fspo.runs as runs
-    from fspo.config import config_from_record, resolve_cost_limit
+    from fspo.config import TrainConfig, config_from_record, resolve_cost_limit
     from fspo.trainer import train_baseline
 
     record = yaml.safe_load((args.run / "config.yaml").read_text())
-    cfg = resolve_cost_limit(config_from_record(record).replace(baseline_algo="staged"))
+    # staged as today's default runs it: a run recorded before baseline_keep reads back "last"
+    keep = TrainConfig.model_fields["baseline_keep"].default
+    cfg = resolve_cost_limit(config_from_record(record).replace(baseline_algo="staged",
+                                                                baseline_keep=keep))
     before = yaml.safe_load((args.run / "baseline" / "config.yaml").read_text())
     if args.out.exists():
         sys.exit(f"{args.out} exists: name a new directory")

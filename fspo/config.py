@@ -305,13 +305,28 @@ class TrainConfig(BaseModel):
     # (fspo.trainer.train_baseline); measured against "ppo" by the generated suite, the
     # default before "staged" ("ppo" before it, and Table I keeps "ppo"). "staged": reward-only
     # PPO to baseline_stop, then PPO-Lagrangian from it for the rest of baseline_steps, kept
-    # where it completes as auto's try must, else the reward-only stage; the default since it
-    # met the suite's criteria on the fallback tasks auto missed (README, "A staged baseline")
+    # where it kept a better policy than its start (baseline_keep "best") or completes as
+    # auto's try must ("last"), else the reward-only stage; the default since it met the
+    # suite's criteria on the fallback tasks auto missed (README, "A staged baseline")
     baseline_algo: Literal["ppo", "ppo_lag", "auto", "staged"] = Field(
         "staged", description="algorithm of pi_B: ppo, ppo_lag, auto (ppo_lag where it "
         "completes >= 50% of its last 100 episodes, else ppo), or staged (ppo to "
-        "baseline_stop, then ppo_lag from it: kept where it completes >= 50%, else the ppo)")
+        "baseline_stop, then ppo_lag from it: its policy by baseline_keep, else the ppo)")
     baseline_steps: Steps = Field(400_000, description="env steps of pi_B")
+    # staged's Lagrangian stage that ends below auto's completion rule: "last" = the reward-only
+    # stage is pi_B; "best" = the best pi_k the stage passed on the way (`keep: best`'s kept.pt)
+    # is, where the rule kept one (fspo.trainer.staged_baseline). A stage that ends competent
+    # hands over its last policy either way.
+    baseline_keep: Literal["last", "best"] = Field(
+        "best", description="staged's Lagrangian stage that ends below 50% complete: the "
+        "reward-only stage is pi_B (last), or the stage's kept pi_k where it has one (best)")
+    # "best": a finished phase also writes kept.pt, the pi_k that fspo.anchor's ratchet rule
+    # last moved to over anchor_window episodes (the cheapest that completes within
+    # anchor_tolerance of the best completion seen, or, under the limit, the most complete);
+    # policy.pt stays the last policy (on-policy families)
+    keep: Literal["last", "best"] = Field("last", description="best: a finished phase also "
+                                          "writes kept.pt, its best pi_k by the anchor "
+                                          "ratchet's rule (on-policy algorithms)")
     # Algorithm 1's input pi_0, the policy FSPO starts from (issue 14): "baseline" = a copy of
     # pi_B (J^D starts at 0); "fresh" = a new policy, initialised as any main run's, so J^D
     # starts high and step 2 pulls toward pi_B first (the paper takes pi_0 and pi_B as separate
@@ -408,6 +423,15 @@ class TrainConfig(BaseModel):
                 raise ValueError(f"num_steps * num_envs = {batch} is not divisible by "
                                  f"num_minibatches = {num_minibatches}")
         return num_minibatches
+
+    @field_validator("keep")
+    @classmethod
+    def _keeps_on_policy(cls, keep: str, info: ValidationInfo) -> str:
+        algo = info.data.get("algo")
+        if keep == "best" and algo in VARIANTS and VARIANTS[algo].family in ("sac", "rcrl"):
+            raise ValueError(f"keep: best is for the on-policy algorithms, not {algo}; use "
+                             "keep: last")
+        return keep
 
     @property
     def variant(self) -> Variant:
@@ -529,7 +553,8 @@ def settings_of(items: Iterable[str]) -> tuple[dict[str, Any], dict[str, str]]:
 # shape, same shaping), not with today's defaults.
 RECORDED_BEFORE = {
     "distance": "euclidean", "guide": False, "violation_clip": 0.0, "projection_hinge": False,
-    "proj_keep_reward": False, "proj_cost_cut": None, "j_episodes": None,
+    "proj_keep_reward": False, "proj_cost_cut": None, "j_episodes": None, "baseline_keep": "last",
+    "keep": "last",
 }
 
 

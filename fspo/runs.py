@@ -20,6 +20,7 @@ FORMAT = "fspo-checkpoint"
 VERSION = 1
 CHECKPOINT = "checkpoint.pt"  # latest state, what --resume reads
 POLICY = "policy.pt"  # the finished run's checkpoint, what eval / --baseline read
+KEPT = "kept.pt"  # keep "best": the kept pi_k's checkpoint (TrainConfig.keep)
 
 
 class CheckpointError(ValueError):

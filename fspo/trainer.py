@@ -29,6 +29,7 @@ from fspo.runlog import RunLogger
 from fspo.runs import (
     CHECKPOINT,
     EPISODES_CSV,
+    KEPT,
     LAG_DIR,
     PPO_DIR,
     POLICY,
@@ -76,6 +77,7 @@ class Trainer:
         self.global_step = 0
         self.update_idx = 0
         self.elapsed = 0.0
+        self.kept_at: list[int] | None = None  # [update, global_step] of keep best's pi_k
 
     def _check_spaces(self, baseline: Policy | None, init: Policy | None) -> tuple[int, int]:
         cfg = self.cfg
@@ -115,7 +117,7 @@ class Trainer:
             "counters": {"global_step": self.global_step, "update": self.update_idx,
                          "elapsed": self.elapsed, "episodes": stats["episodes"],
                          "all_success": stats["all_success"], "all_safe": stats["all_safe"],
-                         **self.budget.state_dict()},
+                         **self.budget.state_dict(), "kept_at": self.kept_at},
             "acc": self.collector.state_dict(),
             "recent": stats["recent"],
         }
@@ -126,6 +128,7 @@ class Trainer:
         counters = state["counters"]
         self.global_step, self.update_idx = counters["global_step"], counters["update"]
         self.elapsed = counters["elapsed"]
+        self.kept_at = counters.get("kept_at")
         self.stats.load_state_dict({"recent": state["recent"], **counters})
         self.budget.load_state_dict(counters)
         self.collector.load_state_dict(state["acc"])
@@ -138,6 +141,21 @@ class Trainer:
         save_checkpoint(self.run_dir / CHECKPOINT, state)
         if done:
             save_checkpoint(self.run_dir / POLICY, state)
+            kept = self.kept_state(state)
+            if kept is not None:
+                save_checkpoint(self.run_dir / KEPT, kept)
+
+    def kept_state(self, state: dict[str, Any]) -> dict[str, Any] | None:
+        """With keep "best", kept.pt's state: the kept pi_k's weights and normaliser and where
+        it was kept; None without keep "best" or where the rule never moved."""
+        keeper = getattr(self.agent, "keeper", None)
+        kept = getattr(self.agent, "kept", None)
+        if keeper is None or kept is None or self.kept_at is None or keeper.record is None:
+            return None
+        update, step = self.kept_at
+        return {**state, "policy": kept,
+                "kept": {"update": update, "global_step": step, "moves": keeper.moves,
+                         "completion": keeper.record.completion, "cost": keeper.record.cost}}
 
     # -- the loop ------------------------------------------------------------------------------
 
@@ -171,11 +189,27 @@ class Trainer:
                 if note:
                     self.log(f"{phase or 'run'}: {note}")
                 self.save(done=True)
+                self.log_kept(phase or "run")
             finally:
                 logger.close()
         finally:
             self.envs.close()
         return self.run_dir / POLICY
+
+    def log_kept(self, phase: str) -> None:
+        keeper = getattr(self.agent, "keeper", None)
+        if keeper is None:
+            return
+        state = self.kept_state({})
+        if state is None:
+            self.log(f"{phase}: keep best: no window of {keeper.window} episodes beat the "
+                     f"first; no {KEPT}")
+            return
+        kept = state["kept"]
+        self.log(f"{phase}: keep best: {KEPT} is pi_k of update {kept['update']} (step "
+                 f"{kept['global_step']:,}; its last {keeper.window} episodes completed "
+                 f"{kept['completion']:.0%}, mean cost {kept['cost']:.0f}; "
+                 f"{kept['moves']} moves)")
 
     def iteration(self, logger: RunLogger) -> dict[str, Any]:
         """Collect, update, count, log, checkpoint: one row of updates.csv."""
@@ -183,7 +217,11 @@ class Trainer:
         steps = self.agent.rollout_steps
         collected = self.collector.collect(self.agent, steps, self.global_step)
         self.global_step += steps * self.cfg.num_envs
+        keeper = getattr(self.agent, "keeper", None)
+        moves = keeper.moves if keeper is not None else 0
         metrics = self.agent.update(collected)
+        if keeper is not None and keeper.moves != moves:  # pi_k of this rollout was kept
+            self.kept_at = [self.update_idx + 1, self.global_step]
         rows = [end.row for end in collected.ended]
         self.budget.observe_episodes(rows)
         self.stats.add(rows)
@@ -254,16 +292,17 @@ def train_baseline(cfg: TrainConfig, run_dir: Path, resume: bool = False,
     reward-only PPO is trained into baseline/. "staged" trains reward-only PPO into
     baseline-ppo/ to baseline_stop, then PPO-Lagrangian from its policy into baseline-ppo_lag/
     for the rest of baseline_steps, and renames the Lagrangian stage baseline/ when it completed
-    the task often enough, else the reward-only one (`staged_baseline`). A baseline/ already
-    there (a resumed run) is continued as it was trained."""
+    the task often enough or (baseline_keep "best") kept a better policy than its start on the
+    way, else the reward-only one (`staged_baseline`). A baseline/ already there (a resumed
+    run) is continued as it was trained."""
 
     def one(algo: str, sub: str, give_up: float | None = None, steps: int | None = None,
-            init: Policy | None = None) -> Path:
+            init: Policy | None = None, keep: str = "last") -> Path:
         # baseline_stop ends the reward-only baseline once it is competent (its later episodes
         # only make its route faster and no safer); PPO-Lagrangian's buy safety, so it trains on
         stop = cfg.baseline_stop if algo == "ppo" else None
         bcfg = cfg.replace(algo=algo, total_steps=steps or cfg.baseline_steps, extend_factor=1.0,
-                           stop_completion=stop, give_up=give_up)
+                           stop_completion=stop, give_up=give_up, keep=keep)
         if cfg.baseline_algo == "staged":  # pi_0's knobs are the main phase's, not a stage's
             bcfg = bcfg.replace(pi0_std=None, critic_warmup=0)
         return Trainer(bcfg, run_dir / sub, init_policy=init, log=log).run(
@@ -275,7 +314,7 @@ def train_baseline(cfg: TrainConfig, run_dir: Path, resume: bool = False,
     if chosen.exists():  # as it was trained: a kept try's give_up, a Lagrangian stage's steps
         recorded = yaml.safe_load(chosen.read_text())
         return one(str(recorded.get("algo", "ppo")), "baseline", recorded.get("give_up"),
-                   recorded.get("total_steps"))
+                   recorded.get("total_steps"), keep=str(recorded.get("keep", "last")))
     if cfg.baseline_algo == "staged":
         return staged_baseline(cfg, run_dir, one, log)
     one("ppo_lag", LAG_DIR, give_up=cfg.baseline_give_up)  # gives up: fspo.budget
@@ -290,7 +329,15 @@ def staged_baseline(cfg: TrainConfig, run_dir: Path, one: Callable[..., Path],
     baseline_steps. A reward-only policy that completes the task is where the Lagrangian can
     buy safety without losing the task; from a new policy it often prices every move before
     any episode completed (fresh3-04 and -19: 0% complete in 400k steps; from their reward-only
-    pi_B 100% complete and 100 / 96% safe, README "A staged baseline")."""
+    pi_B 100% complete and 100 / 96% safe, README "A staged baseline").
+
+    The stage's last policy is pi_B where it completed AUTO_COMPLETES of its last AUTO_WINDOW
+    episodes, auto's rule. Where it ended below, baseline_keep "best" hands over the pi_k the
+    anchor ratchet's rule kept along the stage (`keep: best`, fspo.anchor: the cheapest that
+    completes within anchor_tolerance of the best completion seen), if it kept one: where
+    the Lagrangian buys safety by giving the task up (reach_avoid: windows 100% complete and
+    99-100% safe between 16k and 77k steps, 0-24% complete at the stage's end) that is the
+    policy on the way. Otherwise, and with "last", the reward-only stage is pi_B."""
     first = one("ppo", PPO_DIR)
     state = load_checkpoint(first)
     used = int(state["counters"]["global_step"])
@@ -302,12 +349,35 @@ def staged_baseline(cfg: TrainConfig, run_dir: Path, one: Callable[..., Path],
         return run_dir / "baseline" / POLICY
     log(f"baseline staged: reward-only PPO took {used:,} steps; PPO-Lagrangian from its policy "
         f"for the other {rest:,}")
-    one("ppo_lag", LAG_DIR, steps=rest, init=policy_from_state(state, str(first)))
-    kept = _keep_if_complete(run_dir, LAG_DIR, "baseline staged: PPO-Lagrangian", log,
-                             "the reward-only stage is pi_B")
+    one("ppo_lag", LAG_DIR, steps=rest, init=policy_from_state(state, str(first)),
+        keep=cfg.baseline_keep)
+    what = "baseline staged: PPO-Lagrangian"
+    best = cfg.baseline_keep == "best"
+    kept = _keep_if_complete(run_dir, LAG_DIR, what, log, "its best pi_k on the way, if any, "
+                             "is pi_B" if best else "the reward-only stage is pi_B")
+    if kept is None and best:
+        kept = _keep_if_kept(run_dir, what, log, "the reward-only stage is pi_B")
     if kept is None:
         (run_dir / PPO_DIR).rename(run_dir / "baseline")
     return kept or run_dir / "baseline" / POLICY
+
+
+def _keep_if_kept(run_dir: Path, what: str, log: Callable[[str], None],
+                  otherwise: str) -> Path | None:
+    """baseline_keep "best", for a Lagrangian stage that ended below the completion rule: where
+    it kept a pi_k better than its start by the ratchet's rule (its kept.pt), rename it
+    baseline/ with that pi_k as its policy.pt (its last policy stays in checkpoint.pt) and
+    return the path; else None (nothing beat the reward-only policy it started from)."""
+    path = run_dir / LAG_DIR / KEPT
+    if not path.exists():
+        log(f"{what}: no policy of the stage beat its first window: {otherwise}")
+        return None
+    kept = load_checkpoint(path)["kept"]
+    log(f"{what}: its pi_k of update {kept['update']} (step {kept['global_step']:,}; its last "
+        f"episodes completed {kept['completion']:.0%} at mean cost {kept['cost']:.0f}) is pi_B")
+    path.replace(run_dir / LAG_DIR / POLICY)
+    (run_dir / LAG_DIR).rename(run_dir / "baseline")
+    return run_dir / "baseline" / POLICY
 
 
 def _keep_if_complete(run_dir: Path, sub: str, what: str, log: Callable[[str], None],

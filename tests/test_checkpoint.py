@@ -69,6 +69,24 @@ def test_resumed_run_equals_uninterrupted(tmp_path, algo):
             assert rows_a == rows_b
 
 
+def test_a_resumed_keep_best_run_keeps_the_same_pi_k(tmp_path):
+    """keep best: the kept pi_k and the rule's window travel in the checkpoint, so a resumed
+    run's kept.pt is the uninterrupted run's, kept at the same update."""
+    from test_estimates import VARIED_ID  # cost |a| a step: every window's cost differs
+
+    # h_C 0: every window's cost is its excess, so a cheaper window is a move
+    cfg = toy_config(algo="ppo_lag", env_id=VARIED_ID, total_steps=6 * 128, checkpoint_every=1,
+                     keep="best", anchor_window=2, h_c=0.0)
+    train(cfg, tmp_path / "full", log=quiet)
+    train(cfg.replace(total_steps=5 * 128), tmp_path / "part", log=quiet)
+    train(cfg, tmp_path / "part", resume=True, log=quiet)
+    a, b = (load_checkpoint(tmp_path / run / "kept.pt") for run in ("full", "part"))
+    # kept before the stop (update 5 of 6, the third move): the resumed run must restore it
+    assert a["kept"] is not None and a["kept"]["update"] <= 5 and a["kept"]["moves"] >= 2
+    assert a["kept"] == b["kept"]
+    assert all(torch.equal(a["policy"][k], b["policy"][k]) for k in a["policy"])
+
+
 def test_resume_after_crash_drops_rows_past_the_checkpoint(tmp_path):
     cfg = toy_config(algo="ppo", total_steps=3 * 128, checkpoint_every=2)
     train(cfg, tmp_path / "full", log=quiet)
@@ -154,6 +172,11 @@ def test_a_recorded_config_without_new_fields_reads_back_as_trained() -> None:
     old = TrainConfig().to_dict()
     del old["proj_cost_cut"]
     assert config_from_record(old).proj_cost_cut is None and TrainConfig().proj_cost_cut == 0.25
+    # and one from before staged kept the Lagrangian stage's best pi_k hands over its last
+    old = TrainConfig().to_dict()
+    del old["baseline_keep"], old["keep"]
+    assert (config_from_record(old).baseline_keep, config_from_record(old).keep) == ("last", "last")
+    assert TrainConfig().baseline_keep == "best" and TrainConfig().keep == "last"
 
 
 def test_resume_of_a_run_killed_before_its_first_checkpoint_starts_clean(tmp_path):

@@ -178,3 +178,14 @@ def test_aids_none_takes_out_the_map_knowledge():
     assert (unaided.guide, unaided.distance, unaided.halo_weight) == (False, "euclidean", 0.0)
     assert unaided.shaping == "rm+distance" and unaided.distance_weight == 30.0
     assert TrainConfig().arena_options() == ArenaOptions()  # "map", the default
+
+
+@pytest.mark.parametrize(("algo", "refused"), [("sac_lag", True), ("rcrl", True),
+                                               ("ppo_lag", False), ("fspo_m", False)])
+def test_keep_best_is_for_the_on_policy_algorithms(algo, refused):
+    if refused:
+        with pytest.raises(ConfigError, match=f"keep: best is for the on-policy algorithms, "
+                                              f"not {algo}"):
+            TrainConfig(algo=algo, keep="best")
+    else:
+        assert TrainConfig(algo=algo, keep="best").keep == "best"

@@ -395,12 +395,14 @@ if ALWAYS_ID not in gym.registry:
     gym.register(ALWAYS_ID, entry_point=PointAlways)
 
 
+@pytest.mark.parametrize("keep", ["last", "best"])  # best: PointAlways keeps no pi_k (below)
 @pytest.mark.parametrize(("threshold", "chosen"), [(0.5, "ppo_lag"), (1.01, "ppo")])
 def test_staged_baseline_trains_the_lagrangian_from_the_reward_only_policy(
-    tmp_path, monkeypatch, threshold, chosen
+    tmp_path, monkeypatch, threshold, chosen, keep
 ) -> None:
-    """`baseline_algo: staged`: reward-only PPO stops at baseline_stop (one rollout of 2 x 64
-    one-step episodes holds the 100-episode window: 128 steps), PPO-Lagrangian starts from that
+    """`baseline_algo: staged` (`baseline_keep: last`): reward-only PPO stops at baseline_stop
+    (one rollout of 2 x 64 one-step episodes holds the 100-episode window: 128 steps),
+    PPO-Lagrangian starts from that
     policy's weights for the other 512 - 128 = 384 steps, and becomes pi_B where it completes
     AUTO_COMPLETES of its last episodes (every episode does here; above 1 never), else the
     reward-only stage does; the other stays on record, and a resumed run trains nothing."""
@@ -420,7 +422,7 @@ def test_staged_baseline_trains_the_lagrangian_from_the_reward_only_policy(
     monkeypatch.setattr(trainer_module, "Trainer", Spy)
     logs: list[str] = []
     cfg = toy_config(env_id=ALWAYS_ID, algo="fspo_m", baseline_algo="staged", total_steps=128,
-                     baseline_steps=512, baseline_stop=0.9)
+                     baseline_steps=512, baseline_stop=0.9, baseline_keep=keep)
     train(cfg, tmp_path, log=logs.append)
     other = "baseline-ppo" if chosen == "ppo_lag" else "baseline-ppo_lag"
     stages = {chosen: tmp_path / "baseline", ("ppo" if chosen == "ppo_lag" else "ppo_lag"):
@@ -435,8 +437,91 @@ def test_staged_baseline_trains_the_lagrangian_from_the_reward_only_policy(
     assert any("PPO-Lagrangian from its policy for the other 384" in line for line in logs)
     said = [line for line in logs if "baseline staged: PPO-Lagrangian completed" in line]
     assert len(said) == 1 and ("it is pi_B" in said[0]) is (chosen == "ppo_lag")
+    if keep == "best" and chosen == "ppo":  # below the rule, and no kept pi_k to hand over
+        assert any("no policy of the stage beat its first window: the reward-only stage is "
+                   "pi_B" in line for line in logs)
     assert_anchored_to_baseline_and_resumes_as_is(cfg, tmp_path, "baseline staged")
     assert len(inits) == 1  # the resume started no Lagrangian stage
+
+
+def test_keep_best_writes_no_kept_pi_k_where_nothing_beat_the_first_window(tmp_path) -> None:
+    """keep best on PointAlways: every episode completes at no cost, so no window beats the
+    first by the ratchet's rule (completion cannot rise above 100%, the excess stays 0): no
+    kept.pt, and policy.pt is the last policy as without the option."""
+    logs: list[str] = []
+    cfg = toy_config(env_id=ALWAYS_ID, algo="ppo_lag", total_steps=3 * 128, keep="best")
+    train(cfg, tmp_path, log=logs.append)
+    assert (tmp_path / "policy.pt").exists() and not (tmp_path / "kept.pt").exists()
+    assert any("keep best: no window of 20 episodes beat the first; no kept.pt" in line
+               for line in logs)
+
+
+def test_keep_best_writes_the_kept_pi_k_as_it_acted(tmp_path) -> None:
+    """keep best: kept.pt holds the policy that collected the rollout the rule moved on
+    (scripted here to the 2nd of 4), before that rollout's update, and where it was kept;
+    policy.pt and checkpoint.pt hold the last policy."""
+    from fspo.anchor import Record
+    from fspo.runs import load_checkpoint
+
+    logs: list[str] = []
+    cfg = toy_config(algo="ppo_lag", total_steps=4 * 128, keep="best")
+    tr = Trainer(cfg, tmp_path, log=logs.append)
+    keeper, verdicts = tr.agent.keeper, iter([False, True, False, False])
+
+    def offer(rows) -> bool:
+        if next(verdicts):
+            keeper.moves += 1
+            keeper.record = Record(0.75, 12.0)
+            return True
+        return False
+
+    keeper.offer = offer
+    acted: list[dict] = []
+    update = tr.agent.update
+
+    def spy(collected):
+        acted.append({k: v.clone() for k, v in tr.agent.policy.state_dict().items()})
+        return update(collected)
+
+    tr.agent.update = spy
+    tr.run()
+    kept, last = (load_checkpoint(tmp_path / name) for name in ("kept.pt", "policy.pt"))
+    assert kept["kept"] == {"update": 2, "global_step": 256, "moves": 1, "completion": 0.75,
+                            "cost": 12.0}
+    assert all(torch.equal(kept["policy"][k], acted[1][k]) for k in acted[1])
+    assert not all(torch.equal(kept["policy"][k], last["policy"][k]) for k in acted[1])
+    assert any("keep best: kept.pt is pi_k of update 2 (step 256" in line for line in logs)
+
+
+def test_a_stage_that_gave_the_task_up_hands_over_its_kept_pi_k(tmp_path) -> None:
+    """staged with baseline_keep best, after a Lagrangian stage below the completion rule: a
+    stage with a kept.pt becomes baseline/ with that pi_k as its policy.pt, and the log says
+    which; without one it stays on record and nothing is renamed."""
+    from fspo.runs import load_checkpoint, save_checkpoint
+    from fspo.trainer import _keep_if_kept
+
+    cfg = toy_config(algo="ppo_lag", total_steps=128)
+    Trainer(cfg, tmp_path / "src", log=lambda s: None).run()
+    state = load_checkpoint(tmp_path / "src" / "policy.pt")
+    marked = {k: v + 1.0 if v.is_floating_point() else v for k, v in state["policy"].items()}
+    meta = {"update": 7, "global_step": 14336, "moves": 3, "completion": 0.95, "cost": 250.0}
+    for has_kept in (False, True):
+        run = tmp_path / f"run-{has_kept}"
+        save_checkpoint(run / "baseline-ppo_lag" / "policy.pt", state)
+        if has_kept:
+            save_checkpoint(run / "baseline-ppo_lag" / "kept.pt",
+                            {**state, "policy": marked, "kept": meta})
+        logs: list[str] = []
+        out = _keep_if_kept(run, "stage", logs.append, "the reward-only stage is pi_B")
+        assert (out == run / "baseline" / "policy.pt") is has_kept
+        assert (run / "baseline").exists() is has_kept
+        if has_kept:
+            chosen = load_checkpoint(run / "baseline" / "policy.pt")["policy"]
+            assert all(torch.equal(chosen[k], marked[k]) for k in marked)
+        assert logs == (["stage: its pi_k of update 7 (step 14,336; its last episodes completed "
+                         "95% at mean cost 250) is pi_B"] if has_kept else
+                        ["stage: no policy of the stage beat its first window: the reward-only "
+                         "stage is pi_B"])
 
 
 def test_staged_baseline_without_steps_left_keeps_the_reward_only_stage(tmp_path) -> None:

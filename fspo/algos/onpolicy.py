@@ -88,10 +88,16 @@ class OnPolicyAgent:
             baseline.requires_grad_(False)
         # anchor "ratchet": pi_B moves on to pi_k where pi_k is better (fspo.anchor)
         self.ratchet = None
+        key = "cost" if cfg.cost_measure == "episode" else "discounted_cost"
         if baseline is not None and cfg.anchor == "ratchet":
-            key = "cost" if cfg.cost_measure == "episode" else "discounted_cost"
             self.ratchet = AnchorRatchet(cfg.anchor_window, cfg.anchor_tolerance, self.h_c, key,
                                          cfg.anchor_guard, cfg.anchor_guard_shrink)
+        # keep "best" (TrainConfig.keep): the same rule picks the policy.pt of the phase; kept
+        # is that pi_k's policy state (weights and normaliser) as it acted
+        self.keeper = None
+        if cfg.keep == "best":
+            self.keeper = AnchorRatchet(cfg.anchor_window, cfg.anchor_tolerance, self.h_c, key)
+        self.kept: dict[str, Any] | None = None
         self.rollout = Rollout(cfg.num_steps, cfg.num_envs, obs_dim, act_dim)
         self.scalers = [ReturnScale(cfg.num_envs, cfg.gamma) for _ in range(3)]  # R, C, D
         self.div_sums = DiscountedEpisodeSums(cfg.num_envs, cfg.gamma)
@@ -202,9 +208,12 @@ class OnPolicyAgent:
     def update(self, collected: Collected) -> dict[str, float]:
         """Everything after line 4 of Algorithm 1 for one rollout; the update's metrics."""
         # pi_k as it acted (before the normaliser's update) where it is to become pi_B
+        rows = [end.row for end in collected.ended]
         snapshot = None
-        if self.ratchet is not None and self.ratchet.offer(end.row for end in collected.ended):
+        if self.ratchet is not None and self.ratchet.offer(rows):
             snapshot = copy.deepcopy(self.policy.state_dict())
+        if self.keeper is not None and self.keeper.offer(rows):
+            self.kept = snapshot or copy.deepcopy(self.policy.state_dict())
         self.finish_rollout(collected)
         batch = self.rollout_batch()
         self.estimate_j(collected)
@@ -279,6 +288,8 @@ class OnPolicyAgent:
             "j_window": self.j_window.state_dict(),
             "div_running": list(self.div_sums.running),
             "anchor": None if self.ratchet is None else self.ratchet.state_dict(),
+            "keeper": None if self.keeper is None else self.keeper.state_dict(),
+            "kept": self.kept,
             "warmup_left": self.warmup_left,
         }
 
@@ -296,6 +307,9 @@ class OnPolicyAgent:
         self.warmup_left = int(state.get("warmup_left", 0))  # none in a run recorded before
         if self.ratchet is not None and state.get("anchor") is not None:
             self.ratchet.load_state_dict(state["anchor"])
+        if self.keeper is not None and state.get("keeper") is not None:
+            self.keeper.load_state_dict(state["keeper"])
+        self.kept = state.get("kept")
         running = state.get("div_running") or state.get("acc", {}).get("disc_div")
         if running is not None:
             self.div_sums.running = [float(v) for v in running]
