@@ -316,9 +316,11 @@ class TrainConfig(BaseModel):
     # staged's Lagrangian stage that ends below auto's completion rule: "last" = the reward-only
     # stage is pi_B; "best" = the best pi_k the stage passed on the way (`keep: best`'s kept.pt)
     # is, where the rule kept one (fspo.trainer.staged_baseline). A stage that ends competent
-    # hands over its last policy either way.
+    # hands over its last policy either way. "best" measured on reach_avoid's six seeds and not
+    # kept: the kept policies were on the edge of giving the task up, and FSPO from them met
+    # the target in 2 seeds against 4 (README, "The best policy on the way")
     baseline_keep: Literal["last", "best"] = Field(
-        "best", description="staged's Lagrangian stage that ends below 50% complete: the "
+        "last", description="staged's Lagrangian stage that ends below 50% complete: the "
         "reward-only stage is pi_B (last), or the stage's kept pi_k where it has one (best)")
     # "best": a finished phase also writes kept.pt, the pi_k that fspo.anchor's ratchet rule
     # last moved to over anchor_window episodes (the cheapest that completes within

@@ -176,7 +176,7 @@ def test_a_recorded_config_without_new_fields_reads_back_as_trained() -> None:
     old = TrainConfig().to_dict()
     del old["baseline_keep"], old["keep"]
     assert (config_from_record(old).baseline_keep, config_from_record(old).keep) == ("last", "last")
-    assert TrainConfig().baseline_keep == "best" and TrainConfig().keep == "last"
+    assert TrainConfig().baseline_keep == "last" and TrainConfig().keep == "last"
 
 
 def test_resume_of_a_run_killed_before_its_first_checkpoint_starts_clean(tmp_path):
