@@ -337,7 +337,9 @@ def staged_baseline(cfg: TrainConfig, run_dir: Path, one: Callable[..., Path],
     completes within anchor_tolerance of the best completion seen), if it kept one: where
     the Lagrangian buys safety by giving the task up (reach_avoid: windows 100% complete and
     99-100% safe between 16k and 77k steps, 0-24% complete at the stage's end) that is the
-    policy on the way. Otherwise, and with "last", the reward-only stage is pi_B."""
+    policy on the way, but it was on the edge of giving the task up too, and FSPO from it met
+    reach_avoid's target in fewer seeds (README, "The best policy on the way"), so "last" is
+    the default. Otherwise, and with "last", the reward-only stage is pi_B."""
     first = one("ppo", PPO_DIR)
     state = load_checkpoint(first)
     used = int(state["counters"]["global_step"])
