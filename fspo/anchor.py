@@ -23,9 +23,9 @@ The window mixes the last few policies' episodes (a rollout ends 4-8 episodes he
 which collected the latest, is the one taken.
 
 The same rule picks the kept.pt of a phase with `keep: best` (TrainConfig.keep; the staged
-baseline's Lagrangian stage by default, `baseline_keep`): a second ratchet, with no anchor of
-step 2 behind it, whose moves take a copy of pi_k as it acted; kept.pt is the copy of the last
-move.
+baseline's Lagrangian stage with `baseline_keep: best`, off by default): a second ratchet, with
+no anchor of step 2 behind it, whose moves take a copy of pi_k as it acted; kept.pt is the
+copy of the last move.
 
 The guard (`anchor_guard` g, issue 9): the ratchet keeps the anchor competent, but nothing kept
 pi_k near it. Step 2's bound h_D is loose (nu fell to 0 in the first 20 updates of every

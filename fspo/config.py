@@ -305,9 +305,9 @@ class TrainConfig(BaseModel):
     # (fspo.trainer.train_baseline); measured against "ppo" by the generated suite, the
     # default before "staged" ("ppo" before it, and Table I keeps "ppo"). "staged": reward-only
     # PPO to baseline_stop, then PPO-Lagrangian from it for the rest of baseline_steps, kept
-    # where it kept a better policy than its start (baseline_keep "best") or completes as
-    # auto's try must ("last"), else the reward-only stage; the default since it met the
-    # suite's criteria on the fallback tasks auto missed (README, "A staged baseline")
+    # where it completes as auto's try must, else (baseline_keep "best") its kept pi_k where
+    # it has one, else the reward-only stage; the default since it met the suite's criteria
+    # on the fallback tasks auto missed (README, "A staged baseline")
     baseline_algo: Literal["ppo", "ppo_lag", "auto", "staged"] = Field(
         "staged", description="algorithm of pi_B: ppo, ppo_lag, auto (ppo_lag where it "
         "completes >= 50% of its last 100 episodes, else ppo), or staged (ppo to "

@@ -79,7 +79,7 @@ class EpisodeWindow:
     (`register_key('Metrics/EpCost', window_length=50)`). Where a rollout ends `least` episodes
     or more the estimate is the old one exactly.
 
-    Each episode is a tuple of values (J^C's and J^D's, say); `mean` is per position."""
+    Each episode is a tuple of values (J^C's and J^D's, say); `add` averages each position."""
 
     def __init__(self, least: int | None) -> None:
         self.least = least

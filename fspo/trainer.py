@@ -27,6 +27,7 @@ from fspo.envs import make_vector_env
 from fspo.networks import Policy
 from fspo.runlog import RunLogger
 from fspo.runs import (
+    BASELINE_DIR,
     CHECKPOINT,
     EPISODES_CSV,
     KEPT,
@@ -77,7 +78,6 @@ class Trainer:
         self.global_step = 0
         self.update_idx = 0
         self.elapsed = 0.0
-        self.kept_at: list[int] | None = None  # [update, global_step] of keep best's pi_k
 
     def _check_spaces(self, baseline: Policy | None, init: Policy | None) -> tuple[int, int]:
         cfg = self.cfg
@@ -117,7 +117,7 @@ class Trainer:
             "counters": {"global_step": self.global_step, "update": self.update_idx,
                          "elapsed": self.elapsed, "episodes": stats["episodes"],
                          "all_success": stats["all_success"], "all_safe": stats["all_safe"],
-                         **self.budget.state_dict(), "kept_at": self.kept_at},
+                         **self.budget.state_dict()},
             "acc": self.collector.state_dict(),
             "recent": stats["recent"],
         }
@@ -128,7 +128,6 @@ class Trainer:
         counters = state["counters"]
         self.global_step, self.update_idx = counters["global_step"], counters["update"]
         self.elapsed = counters["elapsed"]
-        self.kept_at = counters.get("kept_at")
         self.stats.load_state_dict({"recent": state["recent"], **counters})
         self.budget.load_state_dict(counters)
         self.collector.load_state_dict(state["acc"])
@@ -148,14 +147,11 @@ class Trainer:
     def kept_state(self, state: dict[str, Any]) -> dict[str, Any] | None:
         """With keep "best", kept.pt's state: the kept pi_k's weights and normaliser and where
         it was kept; None without keep "best" or where the rule never moved."""
-        keeper = getattr(self.agent, "keeper", None)
         kept = getattr(self.agent, "kept", None)
-        if keeper is None or kept is None or self.kept_at is None or keeper.record is None:
+        if kept is None:
             return None
-        update, step = self.kept_at
-        return {**state, "policy": kept,
-                "kept": {"update": update, "global_step": step, "moves": keeper.moves,
-                         "completion": keeper.record.completion, "cost": keeper.record.cost}}
+        return {**state, "policy": kept["policy"],
+                "kept": {k: v for k, v in kept.items() if k != "policy"}}
 
     # -- the loop ------------------------------------------------------------------------------
 
@@ -197,17 +193,16 @@ class Trainer:
         return self.run_dir / POLICY
 
     def log_kept(self, phase: str) -> None:
-        keeper = getattr(self.agent, "keeper", None)
-        if keeper is None:
+        if self.cfg.keep != "best":
             return
-        state = self.kept_state({})
-        if state is None:
-            self.log(f"{phase}: keep best: no window of {keeper.window} episodes beat the "
-                     f"first; no {KEPT}")
+        window = self.cfg.anchor_window
+        kept = getattr(self.agent, "kept", None)
+        if kept is None:
+            self.log(f"{phase}: keep best: no window of {window} episodes beat the first; "
+                     f"no {KEPT}")
             return
-        kept = state["kept"]
         self.log(f"{phase}: keep best: {KEPT} is pi_k of update {kept['update']} (step "
-                 f"{kept['global_step']:,}; its last {keeper.window} episodes completed "
+                 f"{kept['global_step']:,}; its last {window} episodes completed "
                  f"{kept['completion']:.0%}, mean cost {kept['cost']:.0f}; "
                  f"{kept['moves']} moves)")
 
@@ -217,11 +212,10 @@ class Trainer:
         steps = self.agent.rollout_steps
         collected = self.collector.collect(self.agent, steps, self.global_step)
         self.global_step += steps * self.cfg.num_envs
-        keeper = getattr(self.agent, "keeper", None)
-        moves = keeper.moves if keeper is not None else 0
+        kept = getattr(self.agent, "kept", None)
         metrics = self.agent.update(collected)
-        if keeper is not None and keeper.moves != moves:  # pi_k of this rollout was kept
-            self.kept_at = [self.update_idx + 1, self.global_step]
+        if getattr(self.agent, "kept", None) is not kept:  # pi_k of this rollout was kept
+            self.agent.kept.update(update=self.update_idx + 1, global_step=self.global_step)
         rows = [end.row for end in collected.ended]
         self.budget.observe_episodes(rows)
         self.stats.add(rows)
@@ -309,17 +303,17 @@ def train_baseline(cfg: TrainConfig, run_dir: Path, resume: bool = False,
             resume=resume, phase=f"baseline {algo}")
 
     if cfg.baseline_algo in ("ppo", "ppo_lag"):
-        return one(cfg.baseline_algo, "baseline")
-    chosen = run_dir / "baseline" / "config.yaml"
+        return one(cfg.baseline_algo, BASELINE_DIR)
+    chosen = run_dir / BASELINE_DIR / "config.yaml"
     if chosen.exists():  # as it was trained: a kept try's give_up, a Lagrangian stage's steps
         recorded = yaml.safe_load(chosen.read_text())
-        return one(str(recorded.get("algo", "ppo")), "baseline", recorded.get("give_up"),
+        return one(str(recorded.get("algo", "ppo")), BASELINE_DIR, recorded.get("give_up"),
                    recorded.get("total_steps"), keep=str(recorded.get("keep", "last")))
     if cfg.baseline_algo == "staged":
         return staged_baseline(cfg, run_dir, one, log)
     one("ppo_lag", LAG_DIR, give_up=cfg.baseline_give_up)  # gives up: fspo.budget
     return _keep_if_complete(run_dir, LAG_DIR, "baseline auto: PPO-Lagrangian", log,
-                             "training reward-only PPO as pi_B") or one("ppo", "baseline")
+                             "training reward-only PPO as pi_B") or one("ppo", BASELINE_DIR)
 
 
 def staged_baseline(cfg: TrainConfig, run_dir: Path, one: Callable[..., Path],
@@ -347,8 +341,8 @@ def staged_baseline(cfg: TrainConfig, run_dir: Path, one: Callable[..., Path],
     if rest < cfg.num_steps * cfg.num_envs:  # not one rollout left: the reward-only stage is pi_B
         log(f"baseline staged: reward-only PPO took {used:,} of {cfg.baseline_steps:,} steps, "
             "none left for PPO-Lagrangian: it is pi_B")
-        (run_dir / PPO_DIR).rename(run_dir / "baseline")
-        return run_dir / "baseline" / POLICY
+        (run_dir / PPO_DIR).rename(run_dir / BASELINE_DIR)
+        return run_dir / BASELINE_DIR / POLICY
     log(f"baseline staged: reward-only PPO took {used:,} steps; PPO-Lagrangian from its policy "
         f"for the other {rest:,}")
     one("ppo_lag", LAG_DIR, steps=rest, init=policy_from_state(state, str(first)),
@@ -360,8 +354,8 @@ def staged_baseline(cfg: TrainConfig, run_dir: Path, one: Callable[..., Path],
     if kept is None and best:
         kept = _keep_if_kept(run_dir, what, log, "the reward-only stage is pi_B")
     if kept is None:
-        (run_dir / PPO_DIR).rename(run_dir / "baseline")
-    return kept or run_dir / "baseline" / POLICY
+        (run_dir / PPO_DIR).rename(run_dir / BASELINE_DIR)
+    return kept or run_dir / BASELINE_DIR / POLICY
 
 
 def _keep_if_kept(run_dir: Path, what: str, log: Callable[[str], None],
@@ -378,8 +372,8 @@ def _keep_if_kept(run_dir: Path, what: str, log: Callable[[str], None],
     log(f"{what}: its pi_k of update {kept['update']} (step {kept['global_step']:,}; its last "
         f"episodes completed {kept['completion']:.0%} at mean cost {kept['cost']:.0f}) is pi_B")
     path.replace(run_dir / LAG_DIR / POLICY)
-    (run_dir / LAG_DIR).rename(run_dir / "baseline")
-    return run_dir / "baseline" / POLICY
+    (run_dir / LAG_DIR).rename(run_dir / BASELINE_DIR)
+    return run_dir / BASELINE_DIR / POLICY
 
 
 def _keep_if_complete(run_dir: Path, sub: str, what: str, log: Callable[[str], None],
@@ -390,8 +384,8 @@ def _keep_if_complete(run_dir: Path, sub: str, what: str, log: Callable[[str], N
     if rate >= AUTO_COMPLETES:
         log(f"{what} completed {rate:.0%} of its last {n} episodes (>= {AUTO_COMPLETES:.0%}): "
             "it is pi_B")
-        (run_dir / sub).rename(run_dir / "baseline")
-        return run_dir / "baseline" / POLICY
+        (run_dir / sub).rename(run_dir / BASELINE_DIR)
+        return run_dir / BASELINE_DIR / POLICY
     log(f"{what} completed {rate:.0%} of its last {n} episodes (< {AUTO_COMPLETES:.0%}): "
         f"{otherwise}")
     return None

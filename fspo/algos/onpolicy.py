@@ -92,8 +92,9 @@ class OnPolicyAgent:
         if baseline is not None and cfg.anchor == "ratchet":
             self.ratchet = AnchorRatchet(cfg.anchor_window, cfg.anchor_tolerance, self.h_c, key,
                                          cfg.anchor_guard, cfg.anchor_guard_shrink)
-        # keep "best" (TrainConfig.keep): the same rule picks the policy.pt of the phase; kept
-        # is that pi_k's policy state (weights and normaliser) as it acted
+        # keep "best" (TrainConfig.keep): the same rule picks the phase's kept.pt; kept holds
+        # that pi_k's policy state (weights and normaliser) as it acted, the window's record
+        # and the number of moves (the trainer adds the update and step it was kept at)
         self.keeper = None
         if cfg.keep == "best":
             self.keeper = AnchorRatchet(cfg.anchor_window, cfg.anchor_tolerance, self.h_c, key)
@@ -213,7 +214,10 @@ class OnPolicyAgent:
         if self.ratchet is not None and self.ratchet.offer(rows):
             snapshot = copy.deepcopy(self.policy.state_dict())
         if self.keeper is not None and self.keeper.offer(rows):
-            self.kept = snapshot or copy.deepcopy(self.policy.state_dict())
+            assert self.keeper.record is not None  # a move sets it
+            self.kept = {"policy": snapshot or copy.deepcopy(self.policy.state_dict()),
+                         "completion": self.keeper.record.completion,
+                         "cost": self.keeper.record.cost, "moves": self.keeper.moves}
         self.finish_rollout(collected)
         batch = self.rollout_batch()
         self.estimate_j(collected)
