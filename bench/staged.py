@@ -1,7 +1,7 @@
 """What `baseline_algo: staged` gives for a run trained with `baseline_algo: auto` (README, "A
 staged baseline"): the default code path (`fspo.trainer.train_baseline`) into a new directory.
 
-    python bench/staged.py RUN OUT
+    python bench/staged.py RUN OUT [--set KEY=VALUE ...]
 
 Where RUN's pi_B is reward-only (auto's fallback, its try in RUN/baseline-ppo_lag/), that pi_B
 is copied to OUT/baseline-ppo/ as the reward-only stage (it was trained by the same config,
@@ -41,10 +41,14 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("run", type=Path, help="a finished fspo train run with baseline_algo auto")
     ap.add_argument("out", type=Path, help="a new directory for the staged baseline")
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", dest="settings",
+                    help="set a config field, as `fspo train --set` does, for the stages "
+                    "trained here (a reward-only stage copied from RUN stays as it was)")
     args = ap.parse_args()
     torch.set_num_threads(1)
     import fspo.runs as runs
-    from fspo.config import TrainConfig, config_from_record, resolve_cost_limit
+    from fspo.config import (TrainConfig, config_from_record, resolve_cost_limit, settings_of,
+                             with_overrides)
     from fspo.trainer import train_baseline
 
     record = yaml.safe_load((args.run / "config.yaml").read_text())
@@ -52,13 +56,16 @@ def main() -> None:
     keep = TrainConfig.model_fields["baseline_keep"].default
     cfg = resolve_cost_limit(config_from_record(record).replace(baseline_algo="staged",
                                                                 baseline_keep=keep))
+    settings, flags = settings_of(args.settings)
+    cfg = with_overrides(cfg, settings, flags)
     before = yaml.safe_load((args.run / "baseline" / "config.yaml").read_text())
     if args.out.exists():
         sys.exit(f"{args.out} exists: name a new directory")
     if before["algo"] == "ppo":  # auto's fallback: the same reward-only stage
         shutil.copytree(args.run / runs.BASELINE_DIR, args.out / runs.PPO_DIR)
-    # the copied stage was recorded with baseline_algo auto, the only field that differs
-    runs.FREE_ON_RESUME = (*runs.FREE_ON_RESUME, "baseline_algo")
+    # the copied stage was recorded with baseline_algo auto (the only field that differs) and
+    # without the --set fields, which are for the stages trained here
+    runs.FREE_ON_RESUME = (*runs.FREE_ON_RESUME, "baseline_algo", *settings)
     train_baseline(cfg, args.out, resume=True, log=lambda s: print(s, flush=True))
     pi_b = last_window(args.run / "baseline" / "episodes.csv")
     print(f"{args.run} pi_B ({before['algo']}): {pi_b}")

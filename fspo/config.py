@@ -283,6 +283,12 @@ class TrainConfig(BaseModel):
     # PPO-Lagrangian (RCPO-style) penalty lambda, projected ascent.
     lambda_init: NonNegative = Field(0.0, description="initial lambda (a multiplier)")
     lambda_lr: float = Field(0.05, description="step size of lambda")
+    # the limit lambda's rule measures J^C against, annealed (fspo.algos.ppo.annealed_limit):
+    # from the phase's first J^C down to h_C, linearly over this share of the phase's updates,
+    # h_C after; null = h_C throughout (RCPO as printed)
+    lambda_anneal: Share | None = Field(None, description="share of a PPO-Lagrangian phase "
+                                        "over which lambda's limit falls from the first "
+                                        "J^C to h_C (null: h_C throughout)")
     # The trust-region families (CPO, PCPO, SPACE; issue 11), values of the papers' reference
     # code: jachiam/cpo (Achiam et al. 2017; ConjugateConstraintOptimizer's defaults and
     # experiments/CPO_point_gather.py), which the PCPO authors' code keeps.
@@ -435,6 +441,15 @@ class TrainConfig(BaseModel):
                              "keep: last")
         return keep
 
+    @field_validator("lambda_anneal")
+    @classmethod
+    def _anneals_ppo_lagrangian(cls, share: float | None, info: ValidationInfo) -> float | None:
+        algo = info.data.get("algo")
+        if share is not None and algo in VARIANTS and VARIANTS[algo].family in ("sac", "rcrl"):
+            raise ValueError(f"lambda_anneal anneals PPO-Lagrangian's limit; {algo}'s lambda "
+                             "does not read it: leave it null")
+        return share
+
     @property
     def variant(self) -> Variant:
         return VARIANTS[self.algo]
@@ -556,7 +571,7 @@ def settings_of(items: Iterable[str]) -> tuple[dict[str, Any], dict[str, str]]:
 RECORDED_BEFORE = {
     "distance": "euclidean", "guide": False, "violation_clip": 0.0, "projection_hinge": False,
     "proj_keep_reward": False, "proj_cost_cut": None, "j_episodes": None, "baseline_keep": "last",
-    "keep": "last",
+    "keep": "last", "lambda_anneal": None,
 }
 
 

@@ -46,8 +46,10 @@ def limit_scale(limit: float) -> float:
     return max(abs(limit), 1.0)
 
 
-def relative_violation(j: float, limit: float, clip: float | None = None) -> float:
-    """(J - h) / max(h, 1), clipped to [-clip, clip] when `clip` is set.
+def relative_violation(j: float, limit: float, clip: float | None = None,
+                       unit: float | None = None) -> float:
+    """(J - h) / max(h, 1), clipped to [-clip, clip] when `clip` is set; with `unit` u the
+    divisor is max(u, 1) instead (a moving limit measured in the unit of the task's h_C).
 
     Unclipped, a violation can be many times the limit (case2's first FSPO updates: J^C ~ 4 h)
     while a satisfied constraint gives at most -1: mu climbed to ~14 in 60 updates and then
@@ -55,7 +57,7 @@ def relative_violation(j: float, limit: float, clip: float | None = None) -> flo
     already met; with the policy's entropy squeezed out, task completion collapsed at ~600k
     steps (case2, seed 1). Clipped at 1, the multipliers rise and fall at the same pace.
     """
-    v = (j - limit) / limit_scale(limit)
+    v = (j - limit) / limit_scale(limit if unit is None else unit)
     return v if not clip else max(-clip, min(clip, v))
 
 

@@ -19,6 +19,29 @@ def _last_step(path) -> int:
         return int(float(list(csv.DictReader(fh))[-1]["global_step"]))
 
 
+def _auto_run(run, monkeypatch) -> None:
+    """auto, its try refused (no share of 100% is >= 1.01): reward-only PPO is pi_B, stopped
+    once its one-step episodes fill the window (one rollout: 2 x 64 = 128 steps)."""
+    monkeypatch.setattr(trainer_module, "AUTO_COMPLETES", 1.01)
+    cfg = toy_config(env_id=ALWAYS_ID, algo="fspo_m", baseline_algo="auto", total_steps=128,
+                     baseline_steps=512, baseline_stop=0.9)
+    trainer_module.train(cfg, run, log=lambda s: None)
+    monkeypatch.setattr(trainer_module, "AUTO_COMPLETES", 0.5)
+    monkeypatch.setattr(runs, "FREE_ON_RESUME", runs.FREE_ON_RESUME)  # the script widens it
+
+
+def test_staged_trains_its_stages_with_the_settings_given(tmp_path, monkeypatch) -> None:
+    run, out = tmp_path / "run", tmp_path / "out"
+    _auto_run(run, monkeypatch)
+    monkeypatch.setattr(sys, "argv", ["staged.py", str(run), str(out),
+                                      "--set", "lambda_anneal=0.5"])
+    load("staged").main()
+    stage = yaml.safe_load((out / "baseline" / "config.yaml").read_text())
+    assert (stage["algo"], stage["lambda_anneal"]) == ("ppo_lag", 0.5)
+    with open(out / "baseline" / "updates.csv", newline="") as fh:
+        assert "lambda_limit" in next(csv.reader(fh))  # the annealed stage's column
+
+
 def test_staged_reuses_autos_reward_only_pi_b_and_trains_the_rest(tmp_path, monkeypatch,
                                                                   capsys) -> None:
     run, out = tmp_path / "run", tmp_path / "out"

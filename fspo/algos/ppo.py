@@ -1,10 +1,23 @@
 """PPO (reward only, the default baseline pi_B) and PPO-Lagrangian (RCPO-style, Tessler et al.
 2019; the paper's PPO_L): step 1 of Algorithm 1 alone, on the reward advantage or on the mixed
 advantage (A^R - lambda A^C) / (1 + lambda), with lambda by projected ascent on the episode
-cost before the policy step."""
+cost before the policy step.
+
+With `lambda_anneal` f the limit that rule measures J^C against moves (`annealed_limit`): from
+the phase's first J^C down to h_C, linearly over the first f of its updates, then h_C. It is
+the Lagrangian's counterpart of step 3's `proj_cost_cut`. From a reward-only policy far over the
+limit (staged's Lagrangian stage on reach_avoid: J^C ~1,100 against 150) the violation is
+clipped at 1 from the first update, so lambda climbs 0.05 an update whatever the policy does,
+and past lambda ~0.4 giving the task up pays more than the expensive route it knows (the
+completed episodes' ~460 more reward against ~1,050 more cost); it got there within 10-40
+updates, before a cheaper route was found. A moving limit asks at each update only for the
+cut the schedule has reached, so lambda grows only where the cost falls slower than that.
+The violation stays in the unit of h_C, so lambda's steps for an excess over the moving limit
+are those for the same excess over h_C."""
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 from fspo import losses
@@ -22,11 +35,23 @@ def ppo_update(agent: PPOAgent, batch: Batch) -> dict[str, float]:
     assert agent.j_c is not None
     # RCPO: lambda <- max(0, lambda + lr * (J^C - h) / max(h, 1)), then PPO on the mixed
     # advantage in raw units, so that lambda prices cost in reward
+    limit = agent.lambda_limit()
     agent.lam = max(0.0, agent.lam + cfg.lambda_lr * relative_violation(
-        agent.j_c, agent.h_c, cfg.violation_clip))
+        agent.j_c, limit, cfg.violation_clip, unit=agent.h_c))
     adv = losses.lagrangian_advantage(batch.adv_r * agent.scalers[0].scale,
                                       batch.adv_c * agent.scalers[1].scale, agent.lam)
-    return reward_step(agent, batch, adv)
+    metrics = reward_step(agent, batch, adv)
+    if cfg.lambda_anneal is not None:
+        metrics["lambda_limit"] = limit
+    return metrics
+
+
+def annealed_limit(h_c: float, start: float, update: int, updates: int) -> float:
+    """The limit at a phase's update `update` (0 = its first) of an anneal over `updates`:
+    h_C + (start - h_C) max(0, 1 - update / updates) where start > h_C, else h_C."""
+    if start <= h_c:
+        return h_c
+    return h_c + (start - h_c) * max(0.0, 1.0 - update / updates)
 
 
 class PPOAgent(OnPolicyAgent):
@@ -34,6 +59,22 @@ class PPOAgent(OnPolicyAgent):
                  baseline: Policy | None = None, init_policy: Policy | None = None) -> None:
         super().__init__(cfg, obs_dim, act_dim, baseline, init_policy)
         self.lam = cfg.lambda_init
+        self.anneal_start: float | None = None  # J^C at the phase's first Lagrangian update
+        self.lagrangian_updates = 0
+
+    def lambda_limit(self) -> float:
+        """The limit of this update's lambda step (h_C, or annealed: module docstring)."""
+        assert self.h_c is not None and self.j_c is not None
+        share = self.cfg.lambda_anneal
+        if share is None:
+            return self.h_c
+        if self.anneal_start is None:
+            self.anneal_start = self.j_c
+        per_update = self.cfg.num_steps * self.cfg.num_envs
+        updates = max(1, math.ceil(share * self.cfg.total_steps / per_update))
+        limit = annealed_limit(self.h_c, self.anneal_start, self.lagrangian_updates, updates)
+        self.lagrangian_updates += 1
+        return limit
 
     def improve(self, batch: Batch) -> dict[str, float]:
         metrics = ppo_update(self, batch)
@@ -46,9 +87,18 @@ class PPOAgent(OnPolicyAgent):
     def multipliers(self) -> dict[str, float]:
         return {"lambda": self.lam} if self.cfg.variant.lagrangian else {}
 
+    @property
+    def update_columns(self) -> tuple[str, ...]:
+        # only with an anneal: a default run's columns are as they were
+        annealed = self.cfg.variant.lagrangian and self.cfg.lambda_anneal is not None
+        return super().update_columns + (("lambda_limit",) if annealed else ())
+
     def state_dict(self) -> dict[str, Any]:
-        return {**super().state_dict(), "lam": self.lam}
+        return {**super().state_dict(), "lam": self.lam, "anneal_start": self.anneal_start,
+                "lagrangian_updates": self.lagrangian_updates}
 
     def load_state_dict(self, state: dict[str, Any]) -> None:
         super().load_state_dict(state)
         self.lam = float(state["lam"])
+        self.anneal_start = state.get("anneal_start")  # none in a run recorded before
+        self.lagrangian_updates = int(state.get("lagrangian_updates", 0))
