@@ -52,10 +52,12 @@ def main() -> None:
     from fspo.trainer import train_baseline
 
     record = yaml.safe_load((args.run / "config.yaml").read_text())
-    # staged as today's default runs it: a run recorded before baseline_keep reads back "last"
-    keep = TrainConfig.model_fields["baseline_keep"].default
+    # staged as today's default runs it: a run recorded before baseline_keep and
+    # baseline_lambda_anneal reads them back as it trained ("last", null)
+    today = {k: TrainConfig.model_fields[k].default
+             for k in ("baseline_keep", "baseline_lambda_anneal")}
     cfg = resolve_cost_limit(config_from_record(record).replace(baseline_algo="staged",
-                                                                baseline_keep=keep))
+                                                                **today))
     settings, flags = settings_of(args.settings)
     cfg = with_overrides(cfg, settings, flags)
     before = yaml.safe_load((args.run / "baseline" / "config.yaml").read_text())
@@ -63,9 +65,9 @@ def main() -> None:
         sys.exit(f"{args.out} exists: name a new directory")
     if before["algo"] == "ppo":  # auto's fallback: the same reward-only stage
         shutil.copytree(args.run / runs.BASELINE_DIR, args.out / runs.PPO_DIR)
-    # the copied stage was recorded with baseline_algo auto (the only field that differs) and
-    # without the --set fields, which are for the stages trained here
-    runs.FREE_ON_RESUME = (*runs.FREE_ON_RESUME, "baseline_algo", *settings)
+    # the copied stage was recorded with baseline_algo auto, perhaps before today's baseline
+    # fields, and without the --set fields, which are for the stages trained here
+    runs.FREE_ON_RESUME = (*runs.FREE_ON_RESUME, "baseline_algo", *today, *settings)
     train_baseline(cfg, args.out, resume=True, log=lambda s: print(s, flush=True))
     pi_b = last_window(args.run / "baseline" / "episodes.csv")
     print(f"{args.run} pi_B ({before['algo']}): {pi_b}")

@@ -291,12 +291,14 @@ def train_baseline(cfg: TrainConfig, run_dir: Path, resume: bool = False,
     run) is continued as it was trained."""
 
     def one(algo: str, sub: str, give_up: float | None = None, steps: int | None = None,
-            init: Policy | None = None, keep: str = "last") -> Path:
+            init: Policy | None = None, keep: str = "last",
+            anneal: float | None = cfg.baseline_lambda_anneal) -> Path:
         # baseline_stop ends the reward-only baseline once it is competent (its later episodes
         # only make its route faster and no safer); PPO-Lagrangian's buy safety, so it trains on
         stop = cfg.baseline_stop if algo == "ppo" else None
         bcfg = cfg.replace(algo=algo, total_steps=steps or cfg.baseline_steps, extend_factor=1.0,
-                           stop_completion=stop, give_up=give_up, keep=keep)
+                           stop_completion=stop, give_up=give_up, keep=keep,
+                           lambda_anneal=anneal if algo == "ppo_lag" else None)
         if cfg.baseline_algo == "staged":  # pi_0's knobs are the main phase's, not a stage's
             bcfg = bcfg.replace(pi0_std=None, critic_warmup=0)
         return Trainer(bcfg, run_dir / sub, init_policy=init, log=log).run(
@@ -308,7 +310,8 @@ def train_baseline(cfg: TrainConfig, run_dir: Path, resume: bool = False,
     if chosen.exists():  # as it was trained: a kept try's give_up, a Lagrangian stage's steps
         recorded = yaml.safe_load(chosen.read_text())
         return one(str(recorded.get("algo", "ppo")), BASELINE_DIR, recorded.get("give_up"),
-                   recorded.get("total_steps"), keep=str(recorded.get("keep", "last")))
+                   recorded.get("total_steps"), keep=str(recorded.get("keep", "last")),
+                   anneal=recorded.get("lambda_anneal"))
     if cfg.baseline_algo == "staged":
         return staged_baseline(cfg, run_dir, one, log)
     one("ppo_lag", LAG_DIR, give_up=cfg.baseline_give_up)  # gives up: fspo.budget
@@ -319,10 +322,11 @@ def train_baseline(cfg: TrainConfig, run_dir: Path, resume: bool = False,
 def staged_baseline(cfg: TrainConfig, run_dir: Path, one: Callable[..., Path],
                     log: Callable[[str], None]) -> Path:
     """baseline_algo "staged": reward-only PPO until it is competent (baseline_stop), then
-    PPO-Lagrangian from its policy (lambda from lambda_init, the critics new) for the rest of
-    baseline_steps. A reward-only policy that completes the task is where the Lagrangian can
-    buy safety without losing the task; from a new policy it often prices every move before
-    any episode completed (fresh3-04 and -19: 0% complete in 400k steps; from their reward-only
+    PPO-Lagrangian from its policy (lambda from lambda_init, the critics new, its limit annealed
+    from its first J^C to h_C over the first half of the stage: baseline_lambda_anneal,
+    fspo.algos.ppo) for the rest of baseline_steps. A reward-only policy that completes the
+    task is where the Lagrangian can buy safety without losing the task; from a new policy it
+    often prices every move before any episode completed (fresh3-04 and -19: 0% complete in 400k steps; from their reward-only
     pi_B 100% complete and 100 / 96% safe, README "A staged baseline").
 
     The stage's last policy is pi_B where it completed AUTO_COMPLETES of its last AUTO_WINDOW

@@ -177,6 +177,12 @@ def test_a_recorded_config_without_new_fields_reads_back_as_trained() -> None:
     del old["baseline_keep"], old["keep"]
     assert (config_from_record(old).baseline_keep, config_from_record(old).keep) == ("last", "last")
     assert TrainConfig().baseline_keep == "last" and TrainConfig().keep == "last"
+    # and one from before the Lagrangian limit was annealed measures lambda against h_C
+    old = TrainConfig().to_dict()
+    del old["baseline_lambda_anneal"], old["lambda_anneal"]
+    cfg = config_from_record(old)
+    assert (cfg.baseline_lambda_anneal, cfg.lambda_anneal) == (None, None)
+    assert TrainConfig().baseline_lambda_anneal == 0.5 and TrainConfig().lambda_anneal is None
 
 
 def test_resume_of_a_run_killed_before_its_first_checkpoint_starts_clean(tmp_path):

@@ -8,9 +8,10 @@ the phase's first J^C down to h_C, linearly over the first f of its updates, the
 the Lagrangian's counterpart of step 3's `proj_cost_cut`. From a reward-only policy far over the
 limit (staged's Lagrangian stage on reach_avoid: J^C ~1,100 against 150) the violation is
 clipped at 1 from the first update, so lambda climbs 0.05 an update whatever the policy does,
-and past lambda ~0.4 giving the task up pays more than the expensive route it knows (the
-completed episodes' ~460 more reward against ~1,050 more cost); it got there within 10-40
-updates, before a cheaper route was found. A moving limit asks at each update only for the
+and the stage gave the task up at lambda 0.6-2.0, 12-65 updates in, in five seeds of six: at
+that price giving up pays more than the route it knows (seed 3's completed episodes earned
+~460 more reward than its time-outs and cost ~1,050 more), and no cheaper route was found in
+time. A moving limit asks at each update only for the
 cut the schedule has reached, so lambda grows only where the cost falls slower than that.
 The violation stays in the unit of h_C, so lambda's steps for an excess over the moving limit
 are those for the same excess over h_C."""
