@@ -326,8 +326,9 @@ def staged_baseline(cfg: TrainConfig, run_dir: Path, one: Callable[..., Path],
     from its first J^C to h_C over the first half of the stage: baseline_lambda_anneal,
     fspo.algos.ppo) for the rest of baseline_steps. A reward-only policy that completes the
     task is where the Lagrangian can buy safety without losing the task; from a new policy it
-    often prices every move before any episode completed (fresh3-04 and -19: 0% complete in 400k steps; from their reward-only
-    pi_B 100% complete and 100 / 96% safe, README "A staged baseline").
+    often prices every move before any episode completed (fresh3-04 and -19: 0% complete in
+    400k steps; from their reward-only pi_B 100% complete and 100 / 96% safe, README "A staged
+    baseline").
 
     The stage's last policy is pi_B where it completed AUTO_COMPLETES of its last AUTO_WINDOW
     episodes, auto's rule. Where it ended below, baseline_keep "best" hands over the pi_k the
