@@ -329,12 +329,14 @@ class TrainConfig(BaseModel):
         "last", description="staged's Lagrangian stage that ends below 50% complete: the "
         "reward-only stage is pi_B (last), or the stage's kept pi_k where it has one (best)")
     # lambda_anneal of the PPO-Lagrangian pi_B phases (baseline_algo ppo_lag, auto's try,
-    # staged's Lagrangian stage); the run's own algorithm reads lambda_anneal, null by default
-    # so that --algo ppo_lag is RCPO as printed (Table I's PPO_L). 0.5, fixed before any run:
-    # staged's stage kept reach_avoid's task in 4 seeds of 6 against 1, and FSPO from it met
-    # the target in 5 against 4 (README, "An annealed limit for the Lagrangian stage")
+    # staged's Lagrangian stage); the run's own algorithm reads lambda_anneal, so that --algo
+    # ppo_lag stays RCPO as printed (Table I's PPO_L). Measured at 0.5 and off by default: the
+    # stage kept reach_avoid's task in 4 seeds of 6 against 1 and FSPO met the target in 5
+    # against 4, but patrol seed 1's stage gave the task up (its target lost) and delivery's
+    # run was 76% safe in training against 90% (README, "An annealed limit for the Lagrangian
+    # stage")
     baseline_lambda_anneal: Share | None = Field(
-        0.5, description="lambda_anneal of a PPO-Lagrangian pi_B (null: h_C throughout)")
+        None, description="lambda_anneal of a PPO-Lagrangian pi_B (null: h_C throughout)")
     # "best": a finished phase also writes kept.pt, the pi_k that fspo.anchor's ratchet rule
     # last moved to over anchor_window episodes (the cheapest that completes within
     # anchor_tolerance of the best completion seen, or, under the limit, the most complete);

@@ -322,8 +322,8 @@ def train_baseline(cfg: TrainConfig, run_dir: Path, resume: bool = False,
 def staged_baseline(cfg: TrainConfig, run_dir: Path, one: Callable[..., Path],
                     log: Callable[[str], None]) -> Path:
     """baseline_algo "staged": reward-only PPO until it is competent (baseline_stop), then
-    PPO-Lagrangian from its policy (lambda from lambda_init, the critics new, its limit annealed
-    from its first J^C to h_C over the first half of the stage: baseline_lambda_anneal,
+    PPO-Lagrangian from its policy (lambda from lambda_init, the critics new; its limit
+    annealed from its first J^C to h_C where baseline_lambda_anneal is set, off by default,
     fspo.algos.ppo) for the rest of baseline_steps. A reward-only policy that completes the
     task is where the Lagrangian can buy safety without losing the task; from a new policy it
     often prices every move before any episode completed (fresh3-04 and -19: 0% complete in

@@ -182,7 +182,7 @@ def test_a_recorded_config_without_new_fields_reads_back_as_trained() -> None:
     del old["baseline_lambda_anneal"], old["lambda_anneal"]
     cfg = config_from_record(old)
     assert (cfg.baseline_lambda_anneal, cfg.lambda_anneal) == (None, None)
-    assert TrainConfig().baseline_lambda_anneal == 0.5 and TrainConfig().lambda_anneal is None
+    assert TrainConfig().baseline_lambda_anneal is None and TrainConfig().lambda_anneal is None
 
 
 def test_resume_of_a_run_killed_before_its_first_checkpoint_starts_clean(tmp_path):

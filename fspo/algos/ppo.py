@@ -14,7 +14,14 @@ that price giving up pays more than the route it knows (seed 3's completed episo
 time. A moving limit asks at each update only for the
 cut the schedule has reached, so lambda grows only where the cost falls slower than that.
 The violation stays in the unit of h_C, so lambda's steps for an excess over the moving limit
-are those for the same excess over h_C."""
+are those for the same excess over h_C.
+
+The start is the phase's first J^C estimate, as measured: where its first rollout ended no
+episode, that is the cost so far of the episodes in progress (fspo.algos.onpolicy), short of
+a whole episode's. On reach_avoid (256 steps a rollout, episodes of ~280) it was 10-20% short;
+on patrol (800-step episodes) about a third of an episode's cost, so patrol's limit starts
+barely above h_C. Starting at the first J^C of ended episodes would be the cleaner rule; it was
+not measured (README, "An annealed limit for the Lagrangian stage")."""
 
 from __future__ import annotations
 
