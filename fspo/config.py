@@ -289,6 +289,12 @@ class TrainConfig(BaseModel):
     lambda_anneal: Share | None = Field(None, description="share of a PPO-Lagrangian phase "
                                         "over which lambda's limit falls from the first "
                                         "J^C to h_C (null: h_C throughout)")
+    # lambda may not rise while the phase's last anchor_window episodes complete less than the
+    # best such window seen minus anchor_tolerance (the ratchet's test: the task being lost);
+    # it may fall (fspo.algos.ppo)
+    lambda_hold: bool = Field(False, description="PPO-Lagrangian's lambda does not rise while "
+                              "the task is being lost (last anchor_window episodes below the "
+                              "best window by more than anchor_tolerance)")
     # The trust-region families (CPO, PCPO, SPACE; issue 11), values of the papers' reference
     # code: jachiam/cpo (Achiam et al. 2017; ConjugateConstraintOptimizer's defaults and
     # experiments/CPO_point_gather.py), which the PCPO authors' code keeps.
@@ -580,7 +586,7 @@ def settings_of(items: Iterable[str]) -> tuple[dict[str, Any], dict[str, str]]:
 RECORDED_BEFORE = {
     "distance": "euclidean", "guide": False, "violation_clip": 0.0, "projection_hinge": False,
     "proj_keep_reward": False, "proj_cost_cut": None, "j_episodes": None, "baseline_keep": "last",
-    "keep": "last", "lambda_anneal": None, "baseline_lambda_anneal": None,
+    "keep": "last", "lambda_anneal": None, "baseline_lambda_anneal": None, "lambda_hold": False,
 }
 
 

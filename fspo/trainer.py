@@ -100,8 +100,11 @@ class Trainer:
     # -- checkpoints ---------------------------------------------------------------------------
 
     def state(self, done: bool) -> dict[str, Any]:
+        """The checkpoint: the trainer's own keys and the agent's state_dict in one mapping (an
+        agent key that one of the trainer's would overwrite is an error, not a lost state)."""
         stats = self.stats.state_dict()
-        return {
+        agent = self.agent.state_dict()
+        own = {
             "kind": "train",
             "done": done,
             "config": self.cfg.to_dict(),
@@ -109,7 +112,6 @@ class Trainer:
             "act_dim": self.act_dim,
             "act_low": self.collector.act_low.tolist(),
             "act_high": self.collector.act_high.tolist(),
-            **self.agent.state_dict(),
             "baseline_source": self.baseline_source,
             "rng_torch": torch.get_rng_state(),
             "env_episode": [int(e) for e in self.envs.get_attr("episode")],
@@ -121,6 +123,11 @@ class Trainer:
             "acc": self.collector.state_dict(),
             "recent": stats["recent"],
         }
+        clash = sorted(own.keys() & agent.keys())
+        if clash:
+            raise AssertionError(f"{type(self.agent).__name__}.state_dict() keys {clash} are the "
+                                 "trainer's own checkpoint keys: rename them")
+        return {**own, **agent}
 
     def load_state(self, state: dict[str, Any]) -> None:
         self.agent.load_state_dict(state)

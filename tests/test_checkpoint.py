@@ -220,3 +220,16 @@ def test_cutting_a_metrics_csv_back_keeps_its_line_endings(tmp_path):
     path.write_bytes(b"a,b\r\n1,2\r\n3,4\r\n5,6\r\n")
     MetricsCSV.truncate(path, 2)
     assert path.read_bytes() == b"a,b\r\n1,2\r\n3,4\r\n"
+
+
+def test_an_agent_key_that_the_trainer_would_overwrite_is_an_error(tmp_path, monkeypatch):
+    """The checkpoint holds the trainer's keys and the agent's in one mapping: an agent key
+    "recent" (the trainer's episode window) would be lost on save and misread on resume."""
+    tr = Trainer(toy_config(algo="ppo"), tmp_path, log=lambda s: None)
+    assert "recent" in tr.state(done=False)  # the trainer's own key
+    plain = type(tr.agent).state_dict
+    monkeypatch.setattr(type(tr.agent), "state_dict",
+                        lambda self: {**plain(self), "recent": [1.0]})
+    with pytest.raises(AssertionError, match=r"keys \['recent'\] are the trainer's own"):
+        tr.state(done=False)
+    tr.envs.close()

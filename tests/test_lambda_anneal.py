@@ -89,3 +89,30 @@ def test_the_updates_csv_has_the_limit_only_with_an_anneal(tmp_path):
             assert float(rows[0]["lambda_limit"]) == pytest.approx(float(rows[0]["J_C"]))
             assert float(rows[1]["lambda_limit"]) == 5.0
         tr.envs.close()
+
+
+def test_lambda_holds_while_the_task_is_being_lost(monkeypatch):
+    # windows of 4 episodes, tolerance 0.05: a full window of 4 successes is the best (1.0)
+    agent = lagrangian(monkeypatch, lambda_hold=True, anchor_window=4, anchor_tolerance=0.05)
+    agent.note_episodes([{"success": 1}] * 4)
+    assert not agent.losing_task()
+    assert lambdas(agent, [300.0])[0][0] == pytest.approx(0.05)  # (300 - 150) / 150, clipped
+    agent.note_episodes([{"success": 0}] * 2)  # the window 1, 1, 0, 0: 0.5 < 1.0 - 0.05
+    assert agent.losing_task()
+    assert lambdas(agent, [300.0])[0][0] == pytest.approx(0.05)  # over the limit: held
+    assert lambdas(agent, [75.0])[0][0] == pytest.approx(0.05 - 0.05 * 0.5)  # under: falls
+    agent.note_episodes([{"success": 1}] * 2)  # 0, 0, 1, 1 then 0, 1, 1 ... back to 1.0
+    agent.note_episodes([{"success": 1}] * 2)
+    assert not agent.losing_task()
+    assert lambdas(agent, [300.0])[0][0] == pytest.approx(0.075)
+    restored = lagrangian(monkeypatch, lambda_hold=True, anchor_window=4, anchor_tolerance=0.05)
+    restored.load_state_dict(agent.state_dict())
+    restored.note_episodes([{"success": 0}] * 2)  # from the restored window: 1, 1, 0, 0
+    assert restored.losing_task() and restored.best_window == 1.0
+
+
+def test_without_the_hold_lambda_rises_while_the_task_is_lost(monkeypatch):
+    agent = lagrangian(monkeypatch, anchor_window=4, anchor_tolerance=0.05)
+    agent.note_episodes([{"success": 1}] * 4 + [{"success": 0}] * 2)
+    assert agent.losing_task()  # the same window as above, but lambda_hold is off
+    assert lambdas(agent, [300.0, 300.0])[-1][0] == pytest.approx(0.10)

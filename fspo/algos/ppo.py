@@ -21,16 +21,24 @@ episode, that is the cost so far of the episodes in progress (fspo.algos.onpolic
 a whole episode's. On reach_avoid (256 steps a rollout, episodes of ~280) it was 10-20% short;
 on patrol (800-step episodes) about a third of an episode's cost, so patrol's limit starts
 barely above h_C. Starting at the first J^C of ended episodes would be the cleaner rule; it was
-not measured (README, "An annealed limit for the Lagrangian stage")."""
+not measured (README, "An annealed limit for the Lagrangian stage").
+
+With `lambda_hold`, lambda may not rise while the task is being lost: while the phase's last
+`anchor_window` episodes complete less than the best full window of the phase by more than
+`anchor_tolerance` (fspo.anchor's test of competence). A stage that keeps the task is RCPO as
+printed; one that starts losing it stops pricing cost higher there, and lambda falls once the
+cost is under the limit."""
 
 from __future__ import annotations
 
 import math
+from collections import deque
 from typing import Any
 
 from fspo import losses
 from fspo.algos.onpolicy import OnPolicyAgent, reward_step
 from fspo.buffer import Batch
+from fspo.collector import Collected
 from fspo.config import TrainConfig
 from fspo.multipliers import relative_violation
 from fspo.networks import Policy
@@ -44,8 +52,10 @@ def ppo_update(agent: PPOAgent, batch: Batch) -> dict[str, float]:
     # RCPO: lambda <- max(0, lambda + lr * (J^C - h) / max(h, 1)), then PPO on the mixed
     # advantage in raw units, so that lambda prices cost in reward
     limit = agent.lambda_limit()
-    agent.lam = max(0.0, agent.lam + cfg.lambda_lr * relative_violation(
-        agent.j_c, limit, cfg.violation_clip, unit=agent.h_c))
+    violation = relative_violation(agent.j_c, limit, cfg.violation_clip, unit=agent.h_c)
+    if cfg.lambda_hold and agent.losing_task():
+        violation = min(violation, 0.0)  # lambda may fall, not rise (module docstring)
+    agent.lam = max(0.0, agent.lam + cfg.lambda_lr * violation)
     adv = losses.lagrangian_advantage(batch.adv_r * agent.scalers[0].scale,
                                       batch.adv_c * agent.scalers[1].scale, agent.lam)
     metrics = reward_step(agent, batch, adv)
@@ -69,6 +79,28 @@ class PPOAgent(OnPolicyAgent):
         self.lam = cfg.lambda_init
         self.anneal_start: float | None = None  # J^C at the phase's first Lagrangian update
         self.lagrangian_updates = 0
+        # lambda_hold: the last anchor_window episodes' successes and the best full window
+        self.recent: deque[float] = deque(maxlen=cfg.anchor_window)
+        self.best_window = 0.0
+
+    def update(self, collected: Collected) -> dict[str, float]:
+        self.note_episodes([end.row for end in collected.ended])
+        return super().update(collected)
+
+    def note_episodes(self, rows: list[dict[str, Any]]) -> None:
+        """lambda_hold's window: each ended episode's success, and the best full window."""
+        for row in rows:
+            self.recent.append(float(row["success"]))
+            if len(self.recent) == self.recent.maxlen:
+                self.best_window = max(self.best_window, self.window_completion())
+
+    def window_completion(self) -> float:
+        return sum(self.recent) / len(self.recent) if self.recent else 0.0
+
+    def losing_task(self) -> bool:
+        """The last full window completes less than the best by more than the tolerance."""
+        full = len(self.recent) == self.recent.maxlen
+        return full and self.window_completion() < self.best_window - self.cfg.anchor_tolerance
 
     def lambda_limit(self) -> float:
         """The limit of this update's lambda step (h_C, or annealed: module docstring)."""
@@ -103,10 +135,14 @@ class PPOAgent(OnPolicyAgent):
 
     def state_dict(self) -> dict[str, Any]:
         return {**super().state_dict(), "lam": self.lam, "anneal_start": self.anneal_start,
-                "lagrangian_updates": self.lagrangian_updates}
+                "lagrangian_updates": self.lagrangian_updates, "hold_window": list(self.recent),
+                "hold_best": self.best_window}
 
     def load_state_dict(self, state: dict[str, Any]) -> None:
         super().load_state_dict(state)
         self.lam = float(state["lam"])
         self.anneal_start = state.get("anneal_start")  # none in a run recorded before
         self.lagrangian_updates = int(state.get("lagrangian_updates", 0))
+        self.recent.clear()
+        self.recent.extend(float(v) for v in state.get("hold_window", []))
+        self.best_window = float(state.get("hold_best", 0.0))
