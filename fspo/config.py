@@ -456,14 +456,17 @@ class TrainConfig(BaseModel):
                              "keep: last")
         return keep
 
-    @field_validator("lambda_anneal")
+    @field_validator("lambda_anneal", "lambda_hold")
     @classmethod
-    def _anneals_ppo_lagrangian(cls, share: float | None, info: ValidationInfo) -> float | None:
+    def _for_ppo_lagrangian(cls, value: float | bool | None,
+                            info: ValidationInfo) -> float | bool | None:
         algo = info.data.get("algo")
-        if share is not None and algo in VARIANTS and VARIANTS[algo].family in ("sac", "rcrl"):
-            raise ValueError(f"lambda_anneal anneals PPO-Lagrangian's limit; {algo}'s lambda "
-                             "does not read it: leave it null")
-        return share
+        off = None if info.field_name == "lambda_anneal" else False
+        if value != off and algo in VARIANTS and VARIANTS[algo].family in ("sac", "rcrl"):
+            what = "anneals" if off is None else "holds"
+            raise ValueError(f"{info.field_name} {what} PPO-Lagrangian's lambda; {algo}'s lambda "
+                             f"does not read it: leave it {'null' if off is None else 'false'}")
+        return value
 
     @property
     def variant(self) -> Variant:

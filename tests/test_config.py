@@ -193,13 +193,18 @@ def test_keep_best_is_for_the_on_policy_algorithms(algo, refused):
 
 @pytest.mark.parametrize(("algo", "refused"), [("sac_lag", True), ("rcrl", True),
                                                ("ppo_lag", False), ("fspo_m", False)])
-def test_lambda_anneal_is_for_ppo_lagrangian_and_the_phases_that_train_it(algo, refused):
+def test_lambda_anneal_and_hold_are_for_ppo_lagrangian_and_the_phases_that_train_it(algo,
+                                                                                  refused):
     # fspo_m carries it for staged's Lagrangian stage (its pi_B)
     if refused:
-        with pytest.raises(ConfigError, match=f"lambda_anneal anneals PPO-Lagrangian's limit; "
+        with pytest.raises(ConfigError, match=f"lambda_anneal anneals PPO-Lagrangian's lambda; "
                                               f"{algo}'s lambda does not read it"):
             TrainConfig(algo=algo, lambda_anneal=0.5)
+        with pytest.raises(ConfigError, match=f"lambda_hold holds PPO-Lagrangian's lambda; "
+                                              f"{algo}'s lambda does not read it"):
+            TrainConfig(algo=algo, lambda_hold=True)
     else:
         assert TrainConfig(algo=algo, lambda_anneal=0.5).lambda_anneal == 0.5
+        assert TrainConfig(algo=algo, lambda_hold=True).lambda_hold
     with pytest.raises(ConfigError, match="lambda_anneal"):
         TrainConfig(algo=algo, lambda_anneal=1.5)  # a share of the phase
