@@ -11,10 +11,12 @@ clipped at 1 from the first update, so lambda climbs 0.05 an update whatever the
 and the stage gave the task up at lambda 0.6-2.0, 12-65 updates in, in five seeds of six: at
 that price giving up pays more than the route it knows (seed 3's completed episodes earned
 ~460 more reward than its time-outs and cost ~1,050 more), and no cheaper route was found in
-time. A moving limit asks at each update only for the
-cut the schedule has reached, so lambda grows only where the cost falls slower than that.
-The violation stays in the unit of h_C, so lambda's steps for an excess over the moving limit
-are those for the same excess over h_C.
+time. A moving limit asks at each update only for the cut the schedule has reached, so lambda
+grows only where the cost falls slower than that. The violation stays in the unit of h_C, so
+lambda's steps for an excess over the moving limit are those for the same excess over h_C.
+Staged's stage reads it from `baseline_lambda_anneal`, off by default: at 0.5 the stage kept
+reach_avoid's task in 4 seeds of 6 against 1, but patrol seed 1's gave it up and delivery's
+run trained less safely (README, "An annealed limit for the Lagrangian stage").
 
 The start is the phase's first J^C estimate, as measured: where its first rollout ended no
 episode, that is the cost so far of the episodes in progress (fspo.algos.onpolicy), short of
@@ -27,7 +29,8 @@ With `lambda_hold`, lambda may not rise while the task is being lost: while the 
 `anchor_window` episodes complete less than the best full window of the phase by more than
 `anchor_tolerance` (fspo.anchor's test of competence). A stage that keeps the task is RCPO as
 printed; one that starts losing it stops pricing cost higher there, and lambda falls once the
-cost is under the limit."""
+cost is under the limit. Measured on reach_avoid (the stage kept the task in 5 seeds of 6) and
+off by default (README, "Holding lambda while the task is being lost")."""
 
 from __future__ import annotations
 
