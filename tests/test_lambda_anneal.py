@@ -10,7 +10,7 @@ from types import SimpleNamespace
 import pytest
 import torch
 from test_estimates import COSTLY_ID
-from test_trainer import toy_config
+from test_trainer import ALWAYS_ID, collect_and_update, toy_config
 
 import fspo.algos.ppo as ppo
 from fspo.algos import make_agent
@@ -116,3 +116,15 @@ def test_without_the_hold_lambda_rises_while_the_task_is_lost(monkeypatch):
     agent.note_episodes([{"success": 1}] * 4 + [{"success": 0}] * 2)
     assert agent.losing_task()  # the same window as above, but lambda_hold is off
     assert lambdas(agent, [300.0, 300.0])[-1][0] == pytest.approx(0.10)
+
+
+def test_the_hold_reads_the_episodes_of_its_rollouts(tmp_path):
+    # PointAlways: every one-step episode completes, so a rollout fills the 20-episode window
+    # at 100%; without the hold the window is not kept at all
+    for hold in (True, False):
+        cfg = toy_config(algo="ppo_lag", env_id=ALWAYS_ID, h_c=5.0, lambda_hold=hold)
+        tr = Trainer(cfg, tmp_path / str(hold), log=lambda s: None)
+        collect_and_update(tr)
+        assert (len(tr.agent.recent), tr.agent.best_window) == ((20, 1.0) if hold else (0, 0.0))
+        assert not tr.agent.losing_task()
+        tr.envs.close()

@@ -87,7 +87,8 @@ class PPOAgent(OnPolicyAgent):
         self.best_window = 0.0
 
     def update(self, collected: Collected) -> dict[str, float]:
-        self.note_episodes([end.row for end in collected.ended])
+        if self.cfg.lambda_hold:  # the window only the hold reads
+            self.note_episodes([end.row for end in collected.ended])
         return super().update(collected)
 
     def note_episodes(self, rows: list[dict[str, Any]]) -> None:
@@ -106,7 +107,8 @@ class PPOAgent(OnPolicyAgent):
         return full and self.window_completion() < self.best_window - self.cfg.anchor_tolerance
 
     def lambda_limit(self) -> float:
-        """The limit of this update's lambda step (h_C, or annealed: module docstring)."""
+        """The limit of this update's lambda step (h_C, or annealed: module docstring); with an
+        anneal each call is one update of the schedule."""
         assert self.h_c is not None and self.j_c is not None
         share = self.cfg.lambda_anneal
         if share is None:
