@@ -52,10 +52,10 @@ def main() -> None:
     from fspo.trainer import train_baseline
 
     record = yaml.safe_load((args.run / "config.yaml").read_text())
-    # staged as today's default runs it: a run recorded before baseline_keep and
-    # baseline_lambda_anneal reads them back as it trained ("last", null)
+    # staged as today's default runs it, whatever RUN recorded (a run recorded before these
+    # fields reads them back as it trained: "last", null, false)
     today = {k: TrainConfig.model_fields[k].default
-             for k in ("baseline_keep", "baseline_lambda_anneal")}
+             for k in ("baseline_keep", "baseline_lambda_anneal", "baseline_lambda_hold")}
     cfg = resolve_cost_limit(config_from_record(record).replace(baseline_algo="staged",
                                                                 **today))
     settings, flags = settings_of(args.settings)

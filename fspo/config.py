@@ -291,7 +291,8 @@ class TrainConfig(BaseModel):
                                         "J^C to h_C (null: h_C throughout)")
     # lambda may not rise while the phase's last anchor_window episodes complete less than the
     # best such window seen minus anchor_tolerance (the ratchet's test: the task being lost);
-    # it may fall (fspo.algos.ppo)
+    # it may fall (fspo.algos.ppo). The run's own ppo_lag reads it (off: --algo ppo_lag is RCPO
+    # as printed, Table I's PPO_L); the pi_B phases read baseline_lambda_hold
     lambda_hold: bool = Field(False, description="PPO-Lagrangian's lambda does not rise while "
                               "the task is being lost (last anchor_window episodes below the "
                               "best window by more than anchor_tolerance)")
@@ -343,6 +344,9 @@ class TrainConfig(BaseModel):
     # stage")
     baseline_lambda_anneal: Share | None = Field(
         None, description="lambda_anneal of a PPO-Lagrangian pi_B (null: h_C throughout)")
+    # lambda_hold of the PPO-Lagrangian pi_B phases (as baseline_lambda_anneal: baseline_algo
+    # ppo_lag, auto's try, staged's Lagrangian stage); the run's own ppo_lag reads lambda_hold
+    baseline_lambda_hold: bool = Field(False, description="lambda_hold of a PPO-Lagrangian pi_B")
     # "best": a finished phase also writes kept.pt, the pi_k that fspo.anchor's ratchet rule
     # last moved to over anchor_window episodes (the cheapest that completes within
     # anchor_tolerance of the best completion seen, or, under the limit, the most complete);
@@ -462,11 +466,16 @@ class TrainConfig(BaseModel):
                             info: ValidationInfo) -> float | bool | None:
         algo = info.data.get("algo")
         off = None if info.field_name == "lambda_anneal" else False
-        if value != off and algo in VARIANTS and VARIANTS[algo].family in ("sac", "rcrl"):
-            what = "anneals" if off is None else "holds"
+        if value == off or algo not in VARIANTS or algo == "ppo_lag":
+            return value
+        what = "anneals" if off is None else "holds"
+        leave = "null" if off is None else "false"
+        if VARIANTS[algo].family in ("sac", "rcrl"):
             raise ValueError(f"{info.field_name} {what} PPO-Lagrangian's lambda; {algo}'s lambda "
-                             f"does not read it: leave it {'null' if off is None else 'false'}")
-        return value
+                             f"does not read it: leave it {leave}")
+        raise ValueError(f"{info.field_name} {what} the lambda of the run's own ppo_lag; {algo} "
+                         f"has none: leave it {leave}, or set baseline_{info.field_name} for "
+                         "its pi_B's PPO-Lagrangian phases")
 
     @property
     def variant(self) -> Variant:
@@ -590,12 +599,19 @@ RECORDED_BEFORE = {
     "distance": "euclidean", "guide": False, "violation_clip": 0.0, "projection_hinge": False,
     "proj_keep_reward": False, "proj_cost_cut": None, "j_episodes": None, "baseline_keep": "last",
     "keep": "last", "lambda_anneal": None, "baseline_lambda_anneal": None, "lambda_hold": False,
+    "baseline_lambda_hold": False,
 }
 
 
 def config_from_record(data: dict[str, Any], where: str = "config") -> TrainConfig:
-    """The TrainConfig a run was trained with, from its recorded mapping (see RECORDED_BEFORE)."""
-    return config_from_mapping({**RECORDED_BEFORE, **data}, where)
+    """The TrainConfig a run was trained with, from its recorded mapping (see RECORDED_BEFORE).
+    A run recorded before baseline_lambda_hold whose own algorithm has no lambda carried
+    lambda_hold for its pi_B phases: it reads back as baseline_lambda_hold."""
+    full = {**RECORDED_BEFORE, **data}
+    if (data.get("lambda_hold") and full.get("algo", "fspo_m") != "ppo_lag"
+            and "baseline_lambda_hold" not in data):
+        full.update(lambda_hold=False, baseline_lambda_hold=True)
+    return config_from_mapping(full, where)
 
 
 DEFAULT_COST_LIMIT = 25.0

@@ -34,10 +34,11 @@ def test_staged_trains_its_stages_with_the_settings_given(tmp_path, monkeypatch)
     run, out = tmp_path / "run", tmp_path / "out"
     _auto_run(run, monkeypatch)
     monkeypatch.setattr(sys, "argv", ["staged.py", str(run), str(out),
-                                      "--set", "baseline_lambda_anneal=0.25"])
+                                      "--set", "baseline_lambda_anneal=0.25",
+                                      "--set", "baseline_lambda_hold=true"])
     load("staged").main()
     stage = yaml.safe_load((out / "baseline" / "config.yaml").read_text())
-    assert (stage["algo"], stage["lambda_anneal"]) == ("ppo_lag", 0.25)
+    assert (stage["algo"], stage["lambda_anneal"], stage["lambda_hold"]) == ("ppo_lag", 0.25, True)
     with open(out / "baseline" / "updates.csv", newline="") as fh:
         assert "lambda_limit" in next(csv.reader(fh))  # the annealed stage's column
 

@@ -183,6 +183,21 @@ def test_a_recorded_config_without_new_fields_reads_back_as_trained() -> None:
     cfg = config_from_record(old)
     assert (cfg.baseline_lambda_anneal, cfg.lambda_anneal) == (None, None)
     assert TrainConfig().baseline_lambda_anneal is None and TrainConfig().lambda_anneal is None
+    # and one from before lambda held reads it back off, in both phases
+    old = TrainConfig().to_dict()
+    del old["baseline_lambda_hold"], old["lambda_hold"]
+    cfg = config_from_record(old)
+    assert (cfg.baseline_lambda_hold, cfg.lambda_hold) == (False, False)
+    # and one from before baseline_lambda_hold whose algorithm has no lambda held its pi_B's
+    old = {**TrainConfig().to_dict(), "lambda_hold": True}
+    del old["baseline_lambda_hold"]
+    cfg = config_from_record(old)
+    assert (cfg.algo, cfg.baseline_lambda_hold, cfg.lambda_hold) == ("fspo_m", True, False)
+    # where the run's own algorithm is ppo_lag, lambda_hold was its own and stays so
+    old = {**TrainConfig(algo="ppo_lag").to_dict(), "lambda_hold": True}
+    del old["baseline_lambda_hold"]
+    cfg = config_from_record(old)
+    assert (cfg.baseline_lambda_hold, cfg.lambda_hold) == (False, True)
 
 
 def test_resume_of_a_run_killed_before_its_first_checkpoint_starts_clean(tmp_path):

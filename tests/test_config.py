@@ -180,28 +180,28 @@ def test_aids_none_takes_out_the_map_knowledge():
     assert TrainConfig().arena_options() == ArenaOptions()  # "map", the default
 
 
-@pytest.mark.parametrize(("algo", "refused"), [("sac_lag", True), ("rcrl", True),
-                                               ("ppo_lag", False), ("fspo_m", False)])
-def test_keep_best_is_for_the_on_policy_algorithms(algo, refused):
-    if refused:
-        with pytest.raises(ConfigError, match=f"keep: best is for the on-policy algorithms, "
-                                              f"not {algo}"):
-            TrainConfig(algo=algo, keep="best")
-    else:
-        assert TrainConfig(algo=algo, keep="best").keep == "best"
-
-
-@pytest.mark.parametrize(("algo", "refused"), [("sac_lag", True), ("rcrl", True),
-                                               ("ppo_lag", False), ("fspo_m", False)])
-def test_lambda_anneal_and_hold_are_for_ppo_lagrangian_and_the_phases_that_train_it(algo,
-                                                                                  refused):
-    # fspo_m carries it for staged's Lagrangian stage (its pi_B)
-    if refused:
+@pytest.mark.parametrize(("algo", "refused"), [("sac_lag", "lambda"), ("rcrl", "lambda"),
+                                               ("ppo_lag", None), ("fspo_m", "none"),
+                                               ("ppo", "none"), ("cpo", "none")])
+def test_lambda_anneal_and_hold_are_for_the_runs_own_ppo_lagrangian(algo, refused):
+    # the pi_B phases read baseline_lambda_anneal / baseline_lambda_hold, whatever the algorithm
+    assert TrainConfig(algo=algo, baseline_lambda_anneal=0.5).baseline_lambda_anneal == 0.5
+    assert TrainConfig(algo=algo, baseline_lambda_hold=True).baseline_lambda_hold
+    if refused == "lambda":
         with pytest.raises(ConfigError, match=f"lambda_anneal anneals PPO-Lagrangian's lambda; "
                                               f"{algo}'s lambda does not read it"):
             TrainConfig(algo=algo, lambda_anneal=0.5)
         with pytest.raises(ConfigError, match=f"lambda_hold holds PPO-Lagrangian's lambda; "
                                               f"{algo}'s lambda does not read it"):
+            TrainConfig(algo=algo, lambda_hold=True)
+    elif refused == "none":  # a silent no-op would be a trap: say where the pi_B's setting is
+        with pytest.raises(ConfigError, match=f"lambda_anneal anneals the lambda of the run's "
+                                              f"own ppo_lag; {algo} has none: leave it null, or "
+                                              "set baseline_lambda_anneal"):
+            TrainConfig(algo=algo, lambda_anneal=0.5)
+        with pytest.raises(ConfigError, match=f"lambda_hold holds the lambda of the run's own "
+                                              f"ppo_lag; {algo} has none: leave it false, or "
+                                              "set baseline_lambda_hold"):
             TrainConfig(algo=algo, lambda_hold=True)
     else:
         assert TrainConfig(algo=algo, lambda_anneal=0.5).lambda_anneal == 0.5
