@@ -345,7 +345,11 @@ class TrainConfig(BaseModel):
     baseline_lambda_anneal: Share | None = Field(
         None, description="lambda_anneal of a PPO-Lagrangian pi_B (null: h_C throughout)")
     # lambda_hold of the PPO-Lagrangian pi_B phases (as baseline_lambda_anneal: baseline_algo
-    # ppo_lag, auto's try, staged's Lagrangian stage); the run's own ppo_lag reads lambda_hold
+    # ppo_lag, auto's try, staged's Lagrangian stage); the run's own ppo_lag reads lambda_hold.
+    # Measured and off by default: the stage kept reach_avoid's task in 5 seeds of 6 and FSPO met
+    # the target in 5 against 4, delivery's run was unchanged byte for byte, but patrol seed 0's
+    # stage ended in its swing off the task (its target lost: 99.2 / 71.7 %) (README, "Holding
+    # lambda while the task is being lost")
     baseline_lambda_hold: bool = Field(False, description="lambda_hold of a PPO-Lagrangian pi_B")
     # "best": a finished phase also writes kept.pt, the pi_k that fspo.anchor's ratchet rule
     # last moved to over anchor_window episodes (the cheapest that completes within
