@@ -30,8 +30,10 @@ With `lambda_hold`, lambda may not rise while the task is being lost: while the 
 `anchor_tolerance` (fspo.anchor's test of competence). A stage that keeps the task is RCPO as
 printed; one that starts losing it stops pricing cost higher there, and lambda falls once the
 cost is under the limit. The run's own ppo_lag reads `lambda_hold` (off: --algo ppo_lag is
-RCPO as printed, Table I's PPO_L); the pi_B phases read `baseline_lambda_hold` (README,
-"Holding lambda while the task is being lost")."""
+RCPO as printed, Table I's PPO_L); the pi_B phases read `baseline_lambda_hold`, off by
+default: the stage kept reach_avoid's task in 5 seeds of 6, but patrol seed 0's stage, which
+swings off the task and back, ended in the swing off it (README, "Holding lambda while the
+task is being lost")."""
 
 from __future__ import annotations
 
