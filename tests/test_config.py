@@ -180,6 +180,17 @@ def test_aids_none_takes_out_the_map_knowledge():
     assert TrainConfig().arena_options() == ArenaOptions()  # "map", the default
 
 
+@pytest.mark.parametrize(("algo", "refused"), [("sac_lag", True), ("rcrl", True),
+                                               ("ppo_lag", False), ("fspo_m", False)])
+def test_keep_best_is_for_the_on_policy_algorithms(algo, refused):
+    if refused:
+        with pytest.raises(ConfigError, match=f"keep: best is for the on-policy algorithms, "
+                                              f"not {algo}"):
+            TrainConfig(algo=algo, keep="best")
+    else:
+        assert TrainConfig(algo=algo, keep="best").keep == "best"
+
+
 @pytest.mark.parametrize(("algo", "refused"), [("sac_lag", "lambda"), ("rcrl", "lambda"),
                                                ("ppo_lag", None), ("fspo_m", "none"),
                                                ("ppo", "none"), ("cpo", "none")])
