@@ -607,15 +607,21 @@ RECORDED_BEFORE = {
 }
 
 
-def config_from_record(data: dict[str, Any], where: str = "config") -> TrainConfig:
-    """The TrainConfig a run was trained with, from its recorded mapping (see RECORDED_BEFORE).
-    A run recorded before baseline_lambda_hold whose own algorithm has no lambda carried
-    lambda_hold for its pi_B phases: it reads back as baseline_lambda_hold."""
-    full = {**RECORDED_BEFORE, **data}
-    if (data.get("lambda_hold") and full.get("algo", "fspo_m") != "ppo_lag"
+def renamed_in_record(data: dict[str, Any]) -> dict[str, Any]:
+    """A recorded config with the fields since split read as they are named now: a run
+    recorded before baseline_lambda_hold whose own algorithm has no lambda carried lambda_hold
+    for its pi_B phases, so it reads back as baseline_lambda_hold (config_from_record, and the
+    resume check of fspo.runs.open_run)."""
+    if (data.get("lambda_hold") and data.get("algo", "fspo_m") != "ppo_lag"
             and "baseline_lambda_hold" not in data):
-        full.update(lambda_hold=False, baseline_lambda_hold=True)
-    return config_from_mapping(full, where)
+        return {**data, "lambda_hold": False, "baseline_lambda_hold": True}
+    return data
+
+
+def config_from_record(data: dict[str, Any], where: str = "config") -> TrainConfig:
+    """The TrainConfig a run was trained with, from its recorded mapping (see RECORDED_BEFORE
+    and renamed_in_record)."""
+    return config_from_mapping({**RECORDED_BEFORE, **renamed_in_record(data)}, where)
 
 
 DEFAULT_COST_LIMIT = 25.0

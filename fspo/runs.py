@@ -16,6 +16,8 @@ from typing import Any
 import torch
 import yaml
 
+from fspo.config import renamed_in_record
+
 FORMAT = "fspo-checkpoint"
 VERSION = 1
 CHECKPOINT = "checkpoint.pt"  # latest state, what --resume reads
@@ -141,10 +143,11 @@ def open_run(run_dir: Path, config: dict[str, Any], resume: bool,
         raise TrainError(f"{run_dir} already holds a run; pass --resume to continue it or "
                          "--out NEW_DIR for a new one")
     state = load_checkpoint(ck)
+    recorded = renamed_in_record(state["config"])
     # a field newer than the checkpoint (absent from its config) takes its value of today
-    diff = sorted(k for k in set(config) | set(state["config"])
-                  if k not in FREE_ON_RESUME and k in state["config"]
-                  and state["config"].get(k) != config.get(k))
+    diff = sorted(k for k in set(config) | set(recorded)
+                  if k not in FREE_ON_RESUME and k in recorded
+                  and recorded.get(k) != config.get(k))
     if diff:
         raise TrainError(f"{ck}: was written with another configuration ({', '.join(diff)} "
                          "differ); resume with the same arguments, or start a new run with "

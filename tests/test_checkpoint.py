@@ -200,6 +200,25 @@ def test_a_recorded_config_without_new_fields_reads_back_as_trained() -> None:
     assert (cfg.baseline_lambda_hold, cfg.lambda_hold) == (False, True)
 
 
+def test_a_run_recorded_before_the_hold_was_split_resumes_under_its_new_name(tmp_path):
+    """A checkpoint of fspo_m with lambda_hold true and no baseline_lambda_hold (the split's
+    stop) is resumed by the config that names baseline_lambda_hold, and only by it."""
+    from fspo.config import TrainConfig
+    from fspo.runs import open_run
+
+    old = {**TrainConfig().to_dict(), "lambda_hold": True}
+    del old["baseline_lambda_hold"]
+    counters = {"global_step": 64, "episodes": 0, "update": 1}
+    save_checkpoint(tmp_path / CHECKPOINT, {"config": old, "policy": {}, "obs_dim": 1,
+                                            "act_dim": 1, "counters": counters})
+    now = TrainConfig(baseline_lambda_hold=True).to_dict()
+    state = open_run(tmp_path, now, resume=True, phase="test", log=lambda s: None)
+    assert state is not None and state["counters"] == counters and not state["finished"]
+    with pytest.raises(TrainError, match=r"another configuration \(baseline_lambda_hold differ"):
+        open_run(tmp_path, TrainConfig().to_dict(), resume=True, phase="test",
+                 log=lambda s: None)
+
+
 def test_resume_of_a_run_killed_before_its_first_checkpoint_starts_clean(tmp_path):
     """Issue 8: such a resume used to restart from scratch and append to the old CSVs (29
     update rows instead of 20). Now it starts again from step 0, says so, and ends equal to an
