@@ -296,6 +296,17 @@ class TrainConfig(BaseModel):
     lambda_hold: bool = Field(False, description="PPO-Lagrangian's lambda does not rise while "
                               "the task is being lost (last anchor_window episodes below the "
                               "best window by more than anchor_tolerance)")
+    # PID lambda (Stooke et al. 2020; fspo.algos.ppo.PIDLambda): the gains of the proportional
+    # term (the smoothed relative violation) and of the derivative term (the smoothed cost
+    # level's rise over lambda_d_delay updates) beside the integral, whose gain is lambda_lr;
+    # 0 and 0 = the integral alone (RCPO as printed). The run's own ppo_lag reads them; the pi_B
+    # phases read baseline_lambda_kp / baseline_lambda_kd. Built, not yet measured.
+    lambda_kp: NonNegative = Field(0.0, description="PID lambda's proportional gain (0: off)")
+    lambda_kd: NonNegative = Field(0.0, description="PID lambda's derivative gain (0: off)")
+    lambda_d_delay: Count = Field(10, description="updates over which PID lambda's derivative "
+                                  "term measures the cost's rise")
+    lambda_pid_ema: float = Field(0.95, ge=0, lt=1, description="smoothing of PID lambda's "
+                                  "violation and cost level (EMA weight of the old value)")
     # The trust-region families (CPO, PCPO, SPACE; issue 11), values of the papers' reference
     # code: jachiam/cpo (Achiam et al. 2017; ConjugateConstraintOptimizer's defaults and
     # experiments/CPO_point_gather.py), which the PCPO authors' code keeps.
@@ -351,6 +362,9 @@ class TrainConfig(BaseModel):
     # stage ended in its swing off the task (its target lost: 99.2 / 71.7 %) (README, "Holding
     # lambda while the task is being lost")
     baseline_lambda_hold: bool = Field(False, description="lambda_hold of a PPO-Lagrangian pi_B")
+    # lambda_kp / lambda_kd of the PPO-Lagrangian pi_B phases (as baseline_lambda_hold)
+    baseline_lambda_kp: NonNegative = Field(0.0, description="lambda_kp of a PPO-Lagrangian pi_B")
+    baseline_lambda_kd: NonNegative = Field(0.0, description="lambda_kd of a PPO-Lagrangian pi_B")
     # "best": a finished phase also writes kept.pt, the pi_k that fspo.anchor's ratchet rule
     # last moved to over anchor_window episodes (the cheapest that completes within
     # anchor_tolerance of the best completion seen, or, under the limit, the most complete);
@@ -464,16 +478,17 @@ class TrainConfig(BaseModel):
                              "keep: last")
         return keep
 
-    @field_validator("lambda_anneal", "lambda_hold")
+    @field_validator("lambda_anneal", "lambda_hold", "lambda_kp", "lambda_kd")
     @classmethod
     def _for_ppo_lagrangian(cls, value: float | bool | None,
                             info: ValidationInfo) -> float | bool | None:
         algo = info.data.get("algo")
-        off = None if info.field_name == "lambda_anneal" else False
+        # each field's off value, what it does to lambda, and how its off value is written
+        off, what, leave = {"lambda_anneal": (None, "anneals", "null"),
+                            "lambda_hold": (False, "holds", "false")}.get(
+                                str(info.field_name), (0.0, "is a gain of", "0"))
         if value == off or algo not in VARIANTS or algo == "ppo_lag":
             return value
-        what = "anneals" if off is None else "holds"
-        leave = "null" if off is None else "false"
         if VARIANTS[algo].family in ("sac", "rcrl"):
             raise ValueError(f"{info.field_name} {what} PPO-Lagrangian's lambda; {algo}'s lambda "
                              f"does not read it: leave it {leave}")
@@ -603,7 +618,8 @@ RECORDED_BEFORE = {
     "distance": "euclidean", "guide": False, "violation_clip": 0.0, "projection_hinge": False,
     "proj_keep_reward": False, "proj_cost_cut": None, "j_episodes": None, "baseline_keep": "last",
     "keep": "last", "lambda_anneal": None, "baseline_lambda_anneal": None, "lambda_hold": False,
-    "baseline_lambda_hold": False,
+    "baseline_lambda_hold": False, "lambda_kp": 0.0, "lambda_kd": 0.0, "baseline_lambda_kp": 0.0,
+    "baseline_lambda_kd": 0.0,
 }
 
 

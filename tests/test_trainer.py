@@ -423,7 +423,8 @@ def test_staged_baseline_trains_the_lagrangian_from_the_reward_only_policy(
     logs: list[str] = []
     cfg = toy_config(env_id=ALWAYS_ID, algo="fspo_m", baseline_algo="staged", total_steps=128,
                      baseline_steps=512, baseline_stop=0.9, baseline_keep=keep,
-                     baseline_lambda_anneal=0.25, baseline_lambda_hold=True)
+                     baseline_lambda_anneal=0.25, baseline_lambda_hold=True,
+                     baseline_lambda_kp=0.5)
     train(cfg, tmp_path, log=logs.append)
     other = "baseline-ppo" if chosen == "ppo_lag" else "baseline-ppo_lag"
     stages = {chosen: tmp_path / "baseline", ("ppo" if chosen == "ppo_lag" else "ppo_lag"):
@@ -434,6 +435,7 @@ def test_staged_baseline_trains_the_lagrangian_from_the_reward_only_policy(
         # the Lagrangian stage anneals by baseline_lambda_anneal; reward-only PPO has no lambda
         assert recorded["lambda_anneal"] == (0.25 if algo == "ppo_lag" else None)
         assert recorded["lambda_hold"] is (algo == "ppo_lag")  # and holds by baseline_lambda_hold
+        assert recorded["lambda_kp"] == (0.5 if algo == "ppo_lag" else 0.0)  # its PID gain
         with open(stages[algo] / "updates.csv", newline="") as fh:
             assert int(list(csv.DictReader(fh))[-1]["global_step"]) == steps
     reward_only = policy_of(stages["ppo"] / "policy.pt").state_dict()

@@ -33,7 +33,16 @@ cost is under the limit. The run's own ppo_lag reads `lambda_hold` (off: --algo 
 RCPO as printed, Table I's PPO_L); the pi_B phases read `baseline_lambda_hold`, off by
 default: the stage kept reach_avoid's task in 5 seeds of 6, but patrol seed 0's stage, which
 swings off the task and back, ended in the swing off it (README, "Holding lambda while the
-task is being lost")."""
+task is being lost").
+
+With `lambda_kp` or `lambda_kd` above 0, lambda is the PID multiplier of Stooke, Achiam and
+Abbeel 2020 ("Responsive Safety in Reinforcement Learning by PID Lagrangian Methods", Algorithm
+2; `PIDLambda`): the integral term is the rule above (its step lambda_lr), and a proportional
+term on the smoothed violation and a derivative term on the smoothed cost's rise over
+`lambda_d_delay` updates answer the cost's level and its rise at once, which damps the swing an
+integral alone makes (the stage gives the task up, lambda drains, the task comes back, lambda
+climbs). With both gains 0 lambda is the integral: the rule above exactly. Built, not yet
+measured; the pi_B phases read `baseline_lambda_kp` / `baseline_lambda_kd`."""
 
 from __future__ import annotations
 
@@ -59,15 +68,67 @@ def ppo_update(agent: PPOAgent, batch: Batch) -> dict[str, float]:
     # advantage in raw units, so that lambda prices cost in reward
     limit = agent.lambda_limit()
     violation = relative_violation(agent.j_c, limit, cfg.violation_clip, unit=agent.h_c)
-    if cfg.lambda_hold and agent.losing_task():
+    held = cfg.lambda_hold and agent.losing_task()
+    if held:
         violation = min(violation, 0.0)  # lambda may fall, not rise (module docstring)
-    agent.lam = max(0.0, agent.lam + cfg.lambda_lr * violation)
+    before = agent.lam
+    agent.lam = agent.pid.step(violation, agent.j_c / max(agent.h_c, 1.0))
+    if held:  # the P and D terms may not raise it either
+        agent.lam = min(agent.lam, before)
     adv = losses.lagrangian_advantage(batch.adv_r * agent.scalers[0].scale,
                                       batch.adv_c * agent.scalers[1].scale, agent.lam)
     metrics = reward_step(agent, batch, adv)
     if cfg.lambda_anneal is not None:
         metrics["lambda_limit"] = limit
+    if agent.pid.is_pid:
+        metrics["lambda_i"] = agent.pid.integral
     return metrics
+
+
+class PIDLambda:
+    """lambda = max(0, I + kp P + kd D) (Stooke et al. 2020, Algorithm 2), in the unit of the
+    relative violation v (fspo.multipliers.relative_violation) and of the cost level
+    l = J^C / max(h_C, 1), per update:
+
+        I <- max(0, I + lr v)                  the integral: RCPO's projected ascent exactly
+        P <- a P + (1 - a) v                   the violation, smoothed (a = lambda_pid_ema)
+        L <- a L + (1 - a) l                   the cost level, smoothed
+        D  = max(0, L - L `delay` updates ago) the level's rise only, as the paper's
+
+    P and L start at 0 and the delay line holds one 0, as in OmniSafe's PIDLagrangian (read
+    for the order of the steps). With kp = kd = 0, lambda = I."""
+
+    def __init__(self, init: float, lr: float, kp: float, kd: float, delay: int,
+                 ema: float) -> None:
+        self.lr, self.kp, self.kd, self.ema = lr, kp, kd, ema
+        self.integral = init
+        self.p = 0.0
+        self.level = 0.0
+        self.levels: deque[float] = deque([0.0], maxlen=delay)
+
+    @property
+    def is_pid(self) -> bool:
+        return self.kp > 0 or self.kd > 0
+
+    def step(self, violation: float, level: float) -> float:
+        self.integral = max(0.0, self.integral + self.lr * violation)
+        if not self.is_pid:
+            return self.integral
+        a = self.ema
+        self.p = a * self.p + (1 - a) * violation
+        self.level = a * self.level + (1 - a) * level
+        rise = max(0.0, self.level - self.levels[0])
+        self.levels.append(self.level)
+        return max(0.0, self.integral + self.kp * self.p + self.kd * rise)
+
+    def state_dict(self) -> dict[str, Any]:
+        return {"integral": self.integral, "p": self.p, "level": self.level,
+                "levels": list(self.levels)}
+
+    def load_state_dict(self, state: dict[str, Any]) -> None:
+        self.integral, self.p, self.level = (float(state[k]) for k in ("integral", "p", "level"))
+        self.levels.clear()
+        self.levels.extend(float(v) for v in state["levels"])
 
 
 def annealed_limit(h_c: float, start: float, update: int, updates: int) -> float:
@@ -83,6 +144,8 @@ class PPOAgent(OnPolicyAgent):
                  baseline: Policy | None = None, init_policy: Policy | None = None) -> None:
         super().__init__(cfg, obs_dim, act_dim, baseline, init_policy)
         self.lam = cfg.lambda_init
+        self.pid = PIDLambda(cfg.lambda_init, cfg.lambda_lr, cfg.lambda_kp, cfg.lambda_kd,
+                             cfg.lambda_d_delay, cfg.lambda_pid_ema)
         self.anneal_start: float | None = None  # J^C at the phase's first Lagrangian update
         self.lagrangian_updates = 0
         # lambda_hold: the last anchor_window episodes' successes and the best full window
@@ -138,13 +201,16 @@ class PPOAgent(OnPolicyAgent):
     @property
     def update_columns(self) -> tuple[str, ...]:
         # only with an anneal: a default run's columns are as they were
-        annealed = self.cfg.variant.lagrangian and self.cfg.lambda_anneal is not None
-        return super().update_columns + (("lambda_limit",) if annealed else ())
+        lagrangian = self.cfg.variant.lagrangian
+        annealed = lagrangian and self.cfg.lambda_anneal is not None
+        pid = lagrangian and self.pid.is_pid
+        return (super().update_columns + (("lambda_limit",) if annealed else ())
+                + (("lambda_i",) if pid else ()))
 
     def state_dict(self) -> dict[str, Any]:
         return {**super().state_dict(), "lam": self.lam, "anneal_start": self.anneal_start,
                 "lagrangian_updates": self.lagrangian_updates, "hold_window": list(self.recent),
-                "hold_best": self.best_window}
+                "hold_best": self.best_window, "pid": self.pid.state_dict()}
 
     def load_state_dict(self, state: dict[str, Any]) -> None:
         super().load_state_dict(state)
@@ -154,3 +220,7 @@ class PPOAgent(OnPolicyAgent):
         self.recent.clear()
         self.recent.extend(float(v) for v in state.get("hold_window", []))
         self.best_window = float(state.get("hold_best", 0.0))
+        if "pid" in state:
+            self.pid.load_state_dict(state["pid"])
+        else:  # a run recorded before: the integral was lambda itself
+            self.pid.integral = self.lam
