@@ -41,8 +41,10 @@ Abbeel 2020 ("Responsive Safety in Reinforcement Learning by PID Lagrangian Meth
 term on the smoothed violation and a derivative term on the smoothed cost's rise over
 `lambda_d_delay` updates answer the cost's level and its rise at once, which damps the swing an
 integral alone makes (the stage gives the task up, lambda drains, the task comes back, lambda
-climbs). With both gains 0 lambda is the integral: the rule above exactly. Built, not yet
-measured; the pi_B phases read `baseline_lambda_kp` / `baseline_lambda_kd`."""
+climbs). With both gains 0 lambda is the integral: the rule above exactly. The pi_B phases
+read `baseline_lambda_kp` / `baseline_lambda_kd`, 0 by default: at kp 0.5, kd 0.05 patrol's
+seeds 0 and 1 met the target, but on reach_avoid the P term priced the task out sooner, from a
+cost far above the limit (README, "A PID multiplier for the stage")."""
 
 from __future__ import annotations
 
