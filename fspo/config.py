@@ -301,8 +301,9 @@ class TrainConfig(BaseModel):
     # level's rise over lambda_d_delay updates) beside the integral, whose gain is lambda_lr;
     # 0 and 0 = the integral alone (RCPO as printed). The run's own ppo_lag reads them; the pi_B
     # phases read baseline_lambda_kp / baseline_lambda_kd. Measured at kp 0.5, kd 0.05 and off:
-    # patrol seeds 0 and 1 met the target (0 narrowly), reach_avoid the default's four seeds of
-    # six (README, "A PID multiplier for the stage")
+    # patrol's three seeds and delivery met their targets (patrol seed 0 narrowly), reach_avoid
+    # the default's four seeds of six: no target gained (README, "A PID multiplier for the
+    # stage")
     lambda_kp: NonNegative = Field(0.0, description="PID lambda's proportional gain (0: off)")
     lambda_kd: NonNegative = Field(0.0, description="PID lambda's derivative gain (0: off)")
     lambda_d_delay: Count = Field(10, description="updates over which PID lambda's derivative "
