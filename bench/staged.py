@@ -47,15 +47,15 @@ def main() -> None:
     args = ap.parse_args()
     torch.set_num_threads(1)
     import fspo.runs as runs
-    from fspo.config import (TrainConfig, config_from_record, resolve_cost_limit, settings_of,
-                             with_overrides)
+    from fspo.config import (BASELINE_LAGRANGIAN, TrainConfig, config_from_record,
+                             resolve_cost_limit, settings_of, with_overrides)
     from fspo.trainer import train_baseline
 
     record = yaml.safe_load((args.run / "config.yaml").read_text())
     # staged as today's default runs it, whatever RUN recorded (a run recorded before these
-    # fields reads them back as it trained: "last", null, false)
+    # fields reads them back as it trained: RECORDED_BEFORE)
     today = {k: TrainConfig.model_fields[k].default
-             for k in ("baseline_keep", "baseline_lambda_anneal", "baseline_lambda_hold")}
+             for k in ("baseline_keep", *BASELINE_LAGRANGIAN)}
     cfg = resolve_cost_limit(config_from_record(record).replace(baseline_algo="staged",
                                                                 **today))
     settings, flags = settings_of(args.settings)

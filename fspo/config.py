@@ -626,6 +626,24 @@ RECORDED_BEFORE = {
 }
 
 
+# the pi_B phases' PPO-Lagrangian settings and the field of the phase's own config each becomes
+# (fspo.trainer.train_baseline; bench/staged.py runs them at today's defaults)
+BASELINE_LAGRANGIAN = {"baseline_lambda_anneal": "lambda_anneal",
+                       "baseline_lambda_hold": "lambda_hold", "baseline_lambda_kp": "lambda_kp",
+                       "baseline_lambda_kd": "lambda_kd"}
+
+
+def lagrangian_settings(cfg: TrainConfig) -> dict[str, Any]:
+    """The lambda settings a PPO-Lagrangian pi_B phase of `cfg` trains with."""
+    return {own: getattr(cfg, field) for field, own in BASELINE_LAGRANGIAN.items()}
+
+
+def lambda_off() -> dict[str, Any]:
+    """Those settings off: what a phase without PPO-Lagrangian's lambda is recorded with."""
+    fields = TrainConfig.model_fields
+    return {own: fields[own].default for own in BASELINE_LAGRANGIAN.values()}
+
+
 def renamed_in_record(data: dict[str, Any]) -> dict[str, Any]:
     """A recorded config with the fields since split read as they are named now: a run
     recorded before baseline_lambda_hold whose own algorithm has no lambda carried lambda_hold

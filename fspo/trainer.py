@@ -22,7 +22,8 @@ import yaml
 from fspo.algos import make_agent
 from fspo.budget import STOP_WINDOW, Budget
 from fspo.collector import Collector
-from fspo.config import TrainConfig, resolve_cost_limit, resolve_vector
+from fspo.config import (TrainConfig, lagrangian_settings, lambda_off, resolve_cost_limit,
+                         resolve_vector)
 from fspo.envs import make_vector_env
 from fspo.networks import Policy
 from fspo.runlog import RunLogger
@@ -299,18 +300,14 @@ def train_baseline(cfg: TrainConfig, run_dir: Path, resume: bool = False,
 
     def one(algo: str, sub: str, give_up: float | None = None, steps: int | None = None,
             init: Policy | None = None, keep: str = "last",
-            anneal: float | None = cfg.baseline_lambda_anneal,
-            hold: bool = cfg.baseline_lambda_hold,
-            gains: tuple[float, float] = (cfg.baseline_lambda_kp, cfg.baseline_lambda_kd)) -> Path:
+            lam: dict[str, Any] | None = None) -> Path:
         # baseline_stop ends the reward-only baseline once it is competent (its later episodes
         # only make its route faster and no safer); PPO-Lagrangian's buy safety, so it trains on
         stop = cfg.baseline_stop if algo == "ppo" else None
         bcfg = cfg.replace(algo=algo, total_steps=steps or cfg.baseline_steps, extend_factor=1.0,
                            stop_completion=stop, give_up=give_up, keep=keep,
-                           lambda_anneal=anneal if algo == "ppo_lag" else None,
-                           lambda_hold=hold and algo == "ppo_lag",
-                           lambda_kp=gains[0] if algo == "ppo_lag" else 0.0,
-                           lambda_kd=gains[1] if algo == "ppo_lag" else 0.0)
+                           **((lagrangian_settings(cfg) if lam is None else lam)
+                              if algo == "ppo_lag" else lambda_off()))
         if cfg.baseline_algo == "staged":  # pi_0's knobs are the main phase's, not a stage's
             bcfg = bcfg.replace(pi0_std=None, critic_warmup=0)
         return Trainer(bcfg, run_dir / sub, init_policy=init, log=log).run(
@@ -323,10 +320,7 @@ def train_baseline(cfg: TrainConfig, run_dir: Path, resume: bool = False,
         recorded = yaml.safe_load(chosen.read_text())
         return one(str(recorded.get("algo", "ppo")), BASELINE_DIR, recorded.get("give_up"),
                    recorded.get("total_steps"), keep=str(recorded.get("keep", "last")),
-                   anneal=recorded.get("lambda_anneal"),
-                   hold=bool(recorded.get("lambda_hold", False)),
-                   gains=(float(recorded.get("lambda_kp", 0.0)),
-                          float(recorded.get("lambda_kd", 0.0))))
+                   lam={k: recorded.get(k, v) for k, v in lambda_off().items()})
     if cfg.baseline_algo == "staged":
         return staged_baseline(cfg, run_dir, one, log)
     one("ppo_lag", LAG_DIR, give_up=cfg.baseline_give_up)  # gives up: fspo.budget
