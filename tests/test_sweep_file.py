@@ -161,3 +161,20 @@ def test_the_reduced_sweep_has_table1s_settings(monkeypatch) -> None:
         mine = trial.config.to_dict()
         theirs = full_cfg[(trial.algo, trial.setting, trial.seed)]
         assert {k for k in mine if mine[k] != theirs[k]} <= size
+
+
+def test_the_offpolicy_sweep_is_table1s_rows_at_a_tenth(monkeypatch) -> None:
+    """sweeps/table1-offpolicy.yaml: table1.yaml's two off-policy rows, both settings, three
+    seeds, each trial's config table1's but for its budget of 100k env steps."""
+    monkeypatch.chdir(ROOT)
+    full, off = (load_sweep(ROOT / "sweeps" / name) for name in ("table1.yaml",
+                                                                  "table1-offpolicy.yaml"))
+    full_cfg = {(t.algo, t.setting, t.seed): t.config.to_dict() for t in full.trials}
+    keys = {(t.algo, t.setting, t.seed) for t in off.trials}
+    assert keys == {(a, s, n) for a in ("sac_lag", "rcrl") for s in ("aids", "paper")
+                    for n in (0, 1, 2)}
+    for trial in off.trials:
+        assert not trial.config.uses_baseline and trial.budget == 100_000
+        mine = trial.config.to_dict()
+        theirs = full_cfg[(trial.algo, trial.setting, trial.seed)]
+        assert {k: mine[k] for k in mine if mine[k] != theirs[k]} == {"total_steps": 100_000}
