@@ -388,6 +388,16 @@ class TrainConfig(BaseModel):
     # 91.4 -> 86.6% on the mean (seed 1 94.2 -> 77.6%)
     pi0_std: float | None = Field(None, gt=0, description="pi_0's std as a multiple of "
                                   "pi_B's (null: pi_B's own)")
+    # pi_0's critics (issue 9): "fresh" = new value functions, so FSPO's first updates follow
+    # the advantages of untrained critics (with V = 0, an action's advantage is its whole
+    # cost-to-go, so step 3 prices the first moves of the route most); "baseline" = V^R and
+    # V^C with their return scales from pi_B's checkpoint, which fitted them on pi_B's own
+    # episodes: where pi_0 = pi_B they are pi_0's values, the warm-up of critic_warmup with no
+    # env steps spent and no episodes of pi_B in the run's rates. V^D stays fresh (pi_B's is
+    # the value of D = 0). Read only where pi_0 is pi_B (fspo_*, space with pi0: baseline), as
+    # pi0_std is
+    pi0_critics: Literal["fresh", "baseline"] = Field("fresh", description="pi_0's V^R and V^C: "
+                                                      "new, or pi_B's from its checkpoint")
     # Step 2's anchor (issue 14, fspo.anchor): "fixed" = pi_B throughout (Algorithm 1);
     # "ratchet" = pi_B moves on to pi_k where the last anchor_window episodes are at least as
     # complete (within anchor_tolerance of the best record) and further under (or as far

@@ -440,4 +440,10 @@ def train(
         init = policy_from_state(state, source) if cfg.pi0 == "baseline" else None
     trainer = Trainer(cfg, run_dir, baseline=baseline, init_policy=init, log=log,
                       baseline_source=source)
+    if init is not None and cfg.pi0_critics == "baseline":  # a resumed run's own come later
+        try:
+            trainer.agent.take_critics(state, source)
+        except CheckpointError:
+            trainer.envs.close()
+            raise
     return trainer.run(resume=resume, phase=cfg.algo)
