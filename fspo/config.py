@@ -389,8 +389,8 @@ class TrainConfig(BaseModel):
     pi0_std: float | None = Field(None, gt=0, description="pi_0's std as a multiple of "
                                   "pi_B's (null: pi_B's own)")
     # pi_0's critics (issue 9): "fresh" = new value functions, so FSPO's first updates follow
-    # the advantages of untrained critics (with V = 0, an action's advantage is its whole
-    # cost-to-go, so step 3 prices the first moves of the route most); "baseline" = V^R and
+    # the advantages of untrained critics (near V = 0 an action's advantage is about its whole
+    # return-to-go, larger the earlier in the episode it is taken); "baseline" = V^R and
     # V^C with their return scales from pi_B's checkpoint, which fitted them on pi_B's own
     # episodes: where pi_0 = pi_B they are pi_0's values, the warm-up of critic_warmup with no
     # env steps spent and no episodes of pi_B in the run's rates. V^D stays fresh (pi_B's is
