@@ -40,7 +40,7 @@ def pi_b(tmp_path):
 
 def test_pi0_takes_pi_bs_reward_and_cost_values_and_a_new_divergence_value(tmp_path, pi_b):
     state = load_checkpoint(pi_b)
-    tr = fspo_from(state, tmp_path / "run")
+    tr = fspo_from(state, tmp_path / "run", num_envs=4)  # pi_B ran 2 envs
     new = {k: v.clone() for k, v in tr.agent.critics.state_dict().items()}
     new_d = tr.agent.scalers[HEADS["div"]].state_dict()
     tr.agent.take_critics(state, "pi_B")
@@ -52,7 +52,7 @@ def test_pi0_takes_pi_bs_reward_and_cost_values_and_a_new_divergence_value(tmp_p
         scale, theirs = tr.agent.scalers[i], state["scalers"][i]
         assert (scale.mean, scale.var, scale.count) == (theirs["mean"], theirs["var"],
                                                         theirs["count"])
-        assert not torch.any(scale.ret)  # this run's episodes start at 0
+        assert scale.ret.shape == (4,) and not torch.any(scale.ret)  # this run's 4 envs at 0
     assert same(head(mine, "div"), head(new, "div"))
     assert tr.agent.scalers[HEADS["div"]].state_dict()["var"] == new_d["var"]
     # the values themselves: pi_B's V^R and V^C at any state

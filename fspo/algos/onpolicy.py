@@ -281,25 +281,23 @@ class OnPolicyAgent:
     def take_critics(self, state: dict[str, Any], source: str) -> None:
         """pi0_critics "baseline": V^R and V^C and their return scales from pi_B's checkpoint
         `state` (TrainConfig.pi0_critics); V^D and its scale stay new. The scales' running
-        returns restart, as this run's episodes do. CheckpointError where the file has no
-        critics of this run's shape."""
-        keep = [i for i, name in enumerate(Critics.names) if name != "div"]
+        returns restart at 0 for this run's envs, as its episodes do. CheckpointError where
+        the file has no critics of this run's shape."""
         try:
-            critics, scalers = state["critics"], state["scalers"]
-            heads = {k: v for k, v in critics.items()
-                     if k.split(".")[:2] in (["nets", str(i)] for i in keep)}
-            missing, unexpected = self.critics.load_state_dict(heads, strict=False)
-            for i in keep:
-                self.scalers[i].load_state_dict(scalers[i])
-                self.scalers[i].ret = torch.zeros_like(self.scalers[i].ret)
+            for i, name in enumerate(Critics.names):
+                if name == "div":
+                    continue
+                prefix = f"nets.{i}."
+                head = {k[len(prefix):]: v for k, v in state["critics"].items()
+                        if k.startswith(prefix)}
+                self.critics.nets[i].load_state_dict(head)  # strict: a missing key raises
+                ret = torch.zeros_like(self.scalers[i].ret)  # this run's envs, not pi_B's
+                self.scalers[i].load_state_dict(state["scalers"][i])
+                self.scalers[i].ret = ret
         except (KeyError, IndexError, TypeError, RuntimeError) as exc:
             raise CheckpointError(
                 f"{source}: no critics of this run's shape to start from ({exc}); train pi_B "
                 "with the same hidden sizes, or leave pi0_critics fresh") from None
-        wanted = {k for k in self.critics.state_dict() if int(k.split(".")[1]) in keep}
-        if unexpected or wanted & set(missing):
-            raise CheckpointError(f"{source}: its critics lack {sorted(wanted & set(missing))} "
-                                  "(a checkpoint of another program?); leave pi0_critics fresh")
 
     # -- checkpoints -------------------------------------------------------------------------
 
