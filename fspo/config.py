@@ -247,6 +247,23 @@ class TrainConfig(BaseModel):
     proj_cost_cut: Share | None = Field(0.25, description="share of the excess J_C - h_C that "
                                         "step 3 aims to remove in one update (null: all of it, "
                                         "C-hat aims at h_C as in eq. 17)")
+    # When step 3 runs (issue 9): under the hinge it skips the projection where C-hat, eq.
+    # 17's first-order prediction for the policy step 1 made, is <= 0. That prediction
+    # multiplies E[ratio A^C] by 1/(1 - gamma) = 100, so the critics' error decides it: new
+    # critics' error kept it above 0 (the projection ran), critics fitted on pi_B
+    # (pi0_critics: baseline) read most of step 1's moves as cutting the cost and the limit
+    # was lost on tasks nobody tuned. "measured" also runs it, without the hinge for that
+    # update, wherever the measured J^C exceeds step 3's limit (the multiplier's rule sees the
+    # same J^C): whether the constraint is active is then read from the batch, as the
+    # Lagrangian's is, and how far step 3 moves from C-hat, within proj_target_kl. Off:
+    # measured with pi0_critics baseline it kept the limit on three of four generated tasks
+    # where pi_B's critics alone lost it, but reach_avoid traded the task for the cost (final
+    # completion, seed 0: 84.5 % against 97.5 % with new critics and 99.4 % with pi_B's alone;
+    # seed 3: 42.6 against 74.9 and 86.5 %) and patrol's limit stayed lost (README, issue 9:
+    # "J^C in step 3's hinge")
+    cost_active: Literal["surrogate", "measured"] = Field(
+        "surrogate", description="step 3 runs where C-hat > 0 (surrogate), or also wherever "
+        "the measured J^C exceeds its limit (measured)")
     # eqs. 12 and 17 with A - mean(A) (fspo.losses.centred): at pi_k the surrogate is then
     # J - h; uncentred, the critic's mean error times 1/(1 - gamma) = 100 kept C-hat positive
     # on reach_avoid (seed 3) after the cost had fallen to a tenth of the limit (issue 9). Off:

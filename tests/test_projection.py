@@ -58,6 +58,25 @@ def test_a_met_constraint_leaves_the_anchor_under_the_hinge():
     assert torch.equal(params(actor), start)
 
 
+def test_without_the_hinge_a_met_constraint_is_pushed_further():
+    """hinge=False for one call (what cost_active: measured asks where J^C is over its limit
+    and C-hat already reads it as met): the anchor moves, C-hat falls further below 0 and the
+    costly action is turned down, while the same call under the hinge leaves it alone."""
+    actor, batch, c_hat = setup(j_c=0.0, h_c=1.0)
+    start = params(actor)
+    with torch.no_grad():
+        before = float(c_hat(*actor(batch.obs)))
+    assert before < 0
+    project(actor, batch, c_hat, multiplier=5.0, cfg=cfg(), hinge=True)
+    assert torch.equal(params(actor), start)
+    project(actor, batch, c_hat, multiplier=5.0, cfg=cfg(), hinge=False)
+    with torch.no_grad():
+        after = float(c_hat(*actor(batch.obs)))
+        mean_a0 = float(actor(batch.obs)[0][:, 0].mean())
+    assert after < before - 0.1
+    assert mean_a0 < float(batch.mean[:, 0].mean())
+
+
 def test_a_zero_multiplier_returns_the_anchor():
     """With multiplier 0 the objective is KL(anchor, pi_theta) alone: the anchor is the
     solution, and nothing may move (Adam would turn rounding noise into a full step)."""
@@ -189,13 +208,13 @@ def test_fspo_step_3_is_given_the_reward_surrogate_only_when_asked(tmp_path, mon
     calls: list[tuple[float | None, float]] = []
     real = fspo_module.project
 
-    def spy(actor, batch, surrogate, multiplier, cfg, target_kl=None, keep=None):
+    def spy(actor, batch, surrogate, multiplier, cfg, target_kl=None, keep=None, hinge=None):
         value = None
         if keep is not None:
             with torch.no_grad():
                 value = float(keep(batch.mean, batch.log_std))
         calls.append((value, multiplier))
-        return real(actor, batch, surrogate, multiplier, cfg, target_kl, keep)
+        return real(actor, batch, surrogate, multiplier, cfg, target_kl, keep, hinge)
 
     monkeypatch.setattr(fspo_module, "project", spy)
     for keep in (True, False):
@@ -213,3 +232,38 @@ def test_fspo_step_3_is_given_the_reward_surrogate_only_when_asked(tmp_path, mon
             assert calls[1][0] is None
         tr.envs.close()
         base.envs.close()
+
+
+def test_cost_active_measured_drops_the_hinge_exactly_where_j_c_is_over_the_limit(tmp_path,
+                                                                                 monkeypatch):
+    """The wiring of cost_active: with J^C set to 5, step 3's projection gets hinge=False
+    only with "measured" and h_C = 1 (over the limit), not at h_C = 1e6; step 2's always
+    keeps the configured hinge, and "surrogate" (the default) never drops it."""
+    from test_trainer import collect_and_update, toy_config
+
+    import fspo.algos.fspo as fspo_module
+    from fspo.trainer import Trainer
+
+    hinges: list[bool | None] = []
+    real = fspo_module.project
+
+    def spy(actor, batch, surrogate, multiplier, cfg, target_kl=None, keep=None, hinge=None):
+        hinges.append(hinge)
+        return real(actor, batch, surrogate, multiplier, cfg, target_kl, keep, hinge)
+
+    def j_of_five(self, collected):
+        self.j_c, self.j_d = 5.0, 0.0
+
+    monkeypatch.setattr(fspo_module, "project", spy)
+    monkeypatch.setattr(fspo_module.FSPOAgent, "estimate_j", j_of_five)
+    base = Trainer(toy_config(algo="ppo", total_steps=128), tmp_path / "b", log=lambda s: None)
+    for active, h_c, step_3 in (("measured", 1.0, False), ("measured", 1e6, True),
+                                ("surrogate", 1.0, True)):
+        hinges.clear()
+        tr = Trainer(toy_config(algo="fspo_m", cost_active=active, h_c=h_c),
+                     tmp_path / f"{active}{h_c}", baseline=base.agent.policy,
+                     log=lambda s: None)
+        collect_and_update(tr)
+        assert hinges == [None, step_3]
+        tr.envs.close()
+    base.envs.close()

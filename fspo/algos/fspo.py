@@ -108,8 +108,10 @@ def fspo_update(agent: FSPOAgent, batch: Batch) -> dict[str, float]:
         c_hat = cost_surrogate(batch, agent.j_c / s_c, cfg.eta / s_c, h_step / s_c, cfg.gamma,
                                cfg.surrogate_centred)
         keep = reward_surrogate(batch) if cfg.proj_keep_reward else None
+        measured = cfg.cost_active == "measured" and agent.j_c > h_step
         metrics["proj_c_kl"], metrics["C_hat"] = project(
-            actor, batch, c_hat, agent.mu.value, cfg, agent.cost_step_kl(), keep)
+            actor, batch, c_hat, agent.mu.value, cfg, agent.cost_step_kl(), keep,
+            hinge=cfg.projection_hinge and not measured)
         agent.mu.update(relative_violation(agent.j_c, agent.h_c, cfg.violation_clip), 0.0)  # 9
     return metrics
 

@@ -24,7 +24,7 @@ Surrogate = Callable[[torch.Tensor, torch.Tensor], torch.Tensor]
 
 def project(actor: GaussianActor, batch: Batch, surrogate: Surrogate, multiplier: float,
             cfg: TrainConfig, target_kl: float | None = None,
-            keep: Surrogate | None = None) -> tuple[float, float]:
+            keep: Surrogate | None = None, hinge: bool | None = None) -> tuple[float, float]:
     """At most cfg.proj_iters Adam steps; stops once KL(anchor || pi_theta) exceeds
     `target_kl` (default proj_target_kl: stay in the anchor's neighbourhood), and at once when
     the anchor already meets the constraint under the hinge (the projection of a feasible point
@@ -52,7 +52,12 @@ def project(actor: GaussianActor, batch: Batch, surrogate: Surrogate, multiplier
     (`backtrack`): its displacement from the anchor is halved until keep is at least its value
     at the anchor and the surrogate at most its own, up to K times, and undone if they never
     are (README, issue 9: it keeps the task and gives up the cost).
+
+    `hinge` (default cfg.projection_hinge) says whether the surrogate enters as max(surrogate,
+    0) and a feasible anchor ends the projection at once; the caller turns it off for one
+    update where it has measured the constraint as violated (TrainConfig.cost_active).
     """
+    hinge = cfg.projection_hinge if hinge is None else hinge
     target_kl = cfg.proj_target_kl if target_kl is None else target_kl
     optimizer = torch.optim.Adam(actor.parameters(), lr=cfg.proj_lr)
     with torch.no_grad():
@@ -64,11 +69,11 @@ def project(actor: GaussianActor, batch: Batch, surrogate: Surrogate, multiplier
         mean, log_std = actor(batch.obs)
         surr = surrogate(mean, log_std)
         kl_anchor = gaussian_kl(anchor_mean, anchor_log_std, mean, log_std)
-        loss = losses.projection_loss(kl_anchor, multiplier, surr, cfg.projection_hinge)
+        loss = losses.projection_loss(kl_anchor, multiplier, surr, hinge)
         kl_anchor_value, surrogate_value = float(kl_anchor.mean().detach()), float(surr.detach())
         if target_kl and kl_anchor_value > target_kl:
             break
-        if it == 0 and (multiplier == 0.0 or (cfg.projection_hinge and surrogate_value <= 0.0)):
+        if it == 0 and (multiplier == 0.0 or (hinge and surrogate_value <= 0.0)):
             break
         params = list(actor.parameters())
         if keep is not None:
