@@ -27,6 +27,7 @@ import time
 from pathlib import Path
 
 import yaml
+from child import child_process
 
 ROOT = Path(__file__).resolve().parents[1]
 SUITE_DIR = ROOT / "bench" / "suite"
@@ -102,8 +103,7 @@ def train_one(task: Path, out: Path, vector: str, budget_s: float, extra: list[s
     out.parent.mkdir(parents=True, exist_ok=True)
     log = out.with_suffix(".log")
     t0 = time.perf_counter()
-    with open(log, "w") as fh:
-        proc = subprocess.Popen(cmd, cwd=ROOT, stdout=fh, stderr=subprocess.STDOUT)
+    with open(log, "w") as fh, child_process(cmd, fh) as proc:
         try:
             proc.wait(timeout=budget_s)
             timed_out = False

@@ -19,10 +19,11 @@ import argparse
 import csv
 import json
 import os
-import subprocess
 import sys
 import time
 from pathlib import Path
+
+from child import child_process
 
 from fspo.config import VARIANTS
 
@@ -110,8 +111,7 @@ def run_watched(cmd: list[str], log_path: Path) -> tuple[int, float, int]:
     """Run `cmd` from the repository root, its output to `log_path`: exit status, wall time in
     seconds, peak memory of its process tree in bytes (sampled every 0.5 s)."""
     t0 = time.perf_counter()
-    with open(log_path, "w") as log:
-        proc = subprocess.Popen(cmd, cwd=ROOT, stdout=log, stderr=subprocess.STDOUT)
+    with open(log_path, "w") as log, child_process(cmd, log) as proc:
         peak = 0
         while proc.poll() is None:
             peak = max(peak, tree_rss(proc.pid))

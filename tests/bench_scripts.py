@@ -2,10 +2,13 @@
 path, not a package)."""
 
 import importlib.util
+import sys
 from pathlib import Path
 from types import ModuleType
 
 BENCH = Path(__file__).resolve().parents[1] / "bench"
+if str(BENCH) not in sys.path:  # the scripts import their shared helpers (bench/child.py)
+    sys.path.insert(0, str(BENCH))
 
 
 def load(name: str) -> ModuleType:
