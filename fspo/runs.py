@@ -9,12 +9,18 @@ import pickle
 import re
 import time
 import zipfile
-from collections.abc import Iterable
+from collections.abc import Iterable, Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
 import torch
 import yaml
+
+try:
+    import fcntl
+except ImportError:  # not POSIX: runs are not locked
+    fcntl = None  # type: ignore[assignment]
 
 from fspo.config import renamed_in_record
 
@@ -109,6 +115,38 @@ def load_checkpoint(path: str | Path) -> dict[str, Any]:
     if missing:
         raise CheckpointError(f"{path}: checkpoint lacks {', '.join(missing)}: {fix}")
     return state
+
+
+LOCK = ".lock"  # held (flock) by the fspo train writing the directory; holds its pid
+
+
+@contextmanager
+def run_lock(run_dir: Path) -> Iterator[None]:
+    """The directory's lock for as long as the block runs, or a TrainError naming the pid of
+    the process that holds it: two `fspo train` into one directory (a resume started while the
+    first still runs, a second sweep on the same --out) would otherwise both append to its
+    metrics and overwrite each other's checkpoints. An flock, so it goes with the process that
+    holds it, however that ends (a SIGKILL too): a lock file left behind locks nothing."""
+    if fcntl is None:
+        yield
+        return
+    run_dir = Path(run_dir)
+    run_dir.mkdir(parents=True, exist_ok=True)
+    fd = os.open(run_dir / LOCK, os.O_RDWR | os.O_CREAT, 0o644)
+    try:
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            holder = os.read(fd, 64).decode(errors="replace").strip() or "unknown"
+            raise TrainError(f"{run_dir} is being written by another fspo train (pid "
+                             f"{holder}); wait for it to end or stop it (then --resume "
+                             "continues from its last checkpoint), or pass --out NEW_DIR"
+                             ) from None
+        os.ftruncate(fd, 0)
+        os.write(fd, f"{os.getpid()}\n".encode())
+        yield
+    finally:
+        os.close(fd)  # releases the lock
 
 
 def open_run(run_dir: Path, config: dict[str, Any], resume: bool,

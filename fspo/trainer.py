@@ -39,6 +39,7 @@ from fspo.runs import (
     TrainError,
     load_checkpoint,
     open_run,
+    run_lock,
     save_checkpoint,
     write_reward_machine,
     write_yaml,
@@ -422,8 +423,15 @@ def train(
     resume: bool = False,
     log: Callable[[str], None] = print,
 ) -> Path:
-    """`fspo train`: train pi_B first when FSPO needs one and none is given, then the main run."""
+    """`fspo train`: train pi_B first when FSPO needs one and none is given, then the main run;
+    the run directory locked throughout (fspo.runs.run_lock)."""
     run_dir = Path(run_dir)
+    with run_lock(run_dir):
+        return _train(cfg, run_dir, baseline_ckpt, resume, log)
+
+
+def _train(cfg: TrainConfig, run_dir: Path, baseline_ckpt: str | Path | None, resume: bool,
+           log: Callable[[str], None]) -> Path:
     cfg = resolve_cost_limit(cfg)
     baseline = init = None
     source = ""
