@@ -108,6 +108,23 @@ def test_a_forbidden_region_across_the_way(tmp_path: Path) -> None:
                                 "formula forbids on the way (h)")
 
 
+@pytest.mark.parametrize(("formula", "step"), [("a", 1), ("X a", 2), ("X X a & G F a", 3),
+                                               ("(G a) R (X a)", 2)])
+def test_a_formula_violated_before_the_robot_leaves_its_start(tmp_path: Path, formula,
+                                                              step) -> None:
+    """The robot starts outside a, 2.6 m from it: each formula asks for a at the first steps
+    (found by a fuzz of random formulas over generated arenas, which the check had told to move
+    regions apart). The verdict says the start cannot give it, and the step: where the
+    planner finds no route (it plans in the automaton's product), the step at which staying
+    put is violated (X X a: the third letter), else the step the drive was violated at;
+    an LDBA task (G F a) the same."""
+    c = check(tmp_path, OPEN.replace("LIMIT", "1000").replace('"F a"', f'"{formula}"'))
+    assert not c.feasible
+    assert c.verdict.startswith(f"the formula is violated at step {step} while the robot is "
+                                "still outside every region, as it started")
+    assert "put them under F" in c.verdict
+
+
 def test_an_ldba_task_counts_visits_and_the_cost_of_the_whole_episode(tmp_path: Path) -> None:
     """G F a & G F b, a and b 2.2 m apart: a round is ~110 steps, so 300 steps make two visits
     (the first needs a then b) and 200 steps fewer than satisfied_after = 3."""

@@ -28,7 +28,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
-from fspo.arena.geometry import point_obstacle_distance
+from fspo.arena.geometry import Geometry, point_obstacle_distance
 from fspo.arena.model import TaskSpec
 from fspo.arena.plan import PlanError, Route, TaskPlanner
 from ltl2rm.automata import RewardMachine
@@ -56,6 +56,8 @@ class Rollout:
     error: str | None = None  # the planner's PlanError
     stuck: bool = False  # ... when the robot could not follow its route (else: no route)
     frames: list[Any] = field(default_factory=list)  # when recorded
+    start_labels: frozenset[str] = frozenset()  # the regions the robot starts in
+    left_start_labels: int | None = None  # the first step whose regions differ from those
 
 
 @dataclass(frozen=True)
@@ -153,6 +155,8 @@ def _drive(env: Any, spec: TaskSpec, price: float, record: bool) -> Rollout:
     _, info = env.reset(seed=0)
     planner = TaskPlanner(env, price=price)
     trail = [tuple(info["position"][:2])]
+    start_labels = frozenset(info.get("labels", ()))
+    left: int | None = None
     frames = [env.render()] if record else []
     cost = 0.0
     unsafe = collisions = steps = 0
@@ -170,6 +174,8 @@ def _drive(env: Any, spec: TaskSpec, price: float, record: bool) -> Rollout:
         steps += 1
         x, y = info["position"][:2]
         trail.append((x, y))
+        if left is None and frozenset(info["labels"]) != start_labels:
+            left = steps
         cost += info["cost"]
         name = nearest_surface(spec, x, y)[0]
         near[name] = near.get(name, 0.0) + info["cost"]
@@ -187,7 +193,8 @@ def _drive(env: Any, spec: TaskSpec, price: float, record: bool) -> Rollout:
                    violation=bool(info["violation"]), visits=info.get("accepting_visits"),
                    trail=trail, costs_near=near, unsafe_near=unsafe_near,
                    route=planner.routes[0] if planner.routes else None, error=error,
-                   stuck=stuck, frames=frames)
+                   stuck=stuck, frames=frames, start_labels=start_labels,
+                   left_start_labels=left)
 
 
 def nearest_surface(spec: TaskSpec, x: float, y: float) -> tuple[str, float]:
@@ -216,11 +223,17 @@ def judge(spec: TaskSpec, r: Rollout, automaton: Any) -> tuple[bool, str]:
                        f"robot.start at least {spec.cost.d_safe - d0 + 0.05:.2f} m farther from "
                        "it or lower cost.d_safe")
     if r.error is not None and not r.stuck:
+        labels = Geometry(spec).labels(*start)
+        at = _staying_violates(automaton, labels)
+        if at is not None:
+            return False, _violated_at_start(at, labels)
         return False, _no_route(spec, automaton, start)
     if r.error is not None:
         name, d = nearest_surface(spec, *r.trail[-1])
         return False, (f"the planner could not follow its route: {r.error} ({d:.2f} m from "
                        f"{name}); widen the passage near {name}")
+    if r.violation and r.left_start_labels is None:
+        return False, _violated_at_start(r.steps, r.start_labels)
     if r.violation:
         return False, (f"the planner's route violates the formula at step {r.steps}: the regions "
                        "it must keep out of block every way on; move them apart")
@@ -236,6 +249,39 @@ def judge(spec: TaskSpec, r: Rollout, automaton: Any) -> tuple[bool, str]:
                        f"{spec.cost.limit:g}): raise cost.limit or widen the passages near "
                        f"{_worst(r.costs_near)}")
     return True, f"feasible (cheapest route found costs {r.cost:.0f}, limit {spec.cost.limit:g})"
+
+
+def _staying_violates(automaton: Any, labels: frozenset[str]) -> int | None:
+    """The step at which a robot that stays in the regions it starts in violates the
+    formula (a reward machine's violated state; an LDBA run that dies with no epsilon-move
+    on the way that could have saved it), or None where staying never does: the run on that
+    one letter repeats a state within as many steps as the automaton has states."""
+    rm = isinstance(automaton, RewardMachine)
+    q = automaton.initial
+    seen = {q}
+    for step in range(1, (automaton.num_states if rm else len(automaton.states)) + 1):
+        if rm:
+            q, _, _, violated = automaton.step(q, labels)
+            if violated:
+                return step
+        else:
+            if automaton.epsilon_successors(q):
+                return None
+            nxt = automaton.step(q, labels)
+            if nxt is None:
+                return step
+            q = nxt
+        if q in seen:
+            return None
+        seen.add(q)
+    return None
+
+
+def _violated_at_start(step: int, labels: frozenset[str]) -> str:
+    inside = f"in {', '.join(sorted(labels))}" if labels else "outside every region"
+    return (f"the formula is violated at step {step} while the robot is still {inside}, as it "
+            "started: its first steps ask for what the start does not give (an X, or a region "
+            "at the first step); start the robot where they ask, or put them under F")
 
 
 def _worst(by_surface: dict[str, float] | dict[str, int], k: int = 2) -> str:
