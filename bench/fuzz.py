@@ -4,6 +4,7 @@ task loader, an env step and `fspo check` (issue 9, part 3: no traceback for any
     .venv/bin/python bench/fuzz.py                    # 100 tasks from seed 0
     .venv/bin/python bench/fuzz.py --n 300 --seed 7   # another draw
     .venv/bin/python bench/fuzz.py --no-check         # loader and env steps only (fast)
+    .venv/bin/python bench/fuzz.py --show "not follow"  # each such case's formula and verdict
 
 Each case draws an arena of `fspo.arena.generate` (a template's obstacles, regions and start:
 an arena no one laid out) and replaces its formula with one of the test suite's random
@@ -48,8 +49,9 @@ def verdict_kind(verdict: str) -> str:
     return " ".join(w for w in head.split() if not any(ch.isdigit() for ch in w))
 
 
-def run_case(doc: dict, check: bool) -> str:
-    """One case's outcome; raises whatever the project raised other than SpecError."""
+def run_case(doc: dict, check: bool, show: str | None = None) -> str:
+    """One case's outcome; raises whatever the project raised other than SpecError. `show`:
+    print the formula and whole verdict of a check whose verdict contains it."""
     try:
         spec = load_task(doc)
     except SpecError:
@@ -72,6 +74,8 @@ def run_case(doc: dict, check: bool) -> str:
         c = check_task(spec)
     except SpecError:
         return f"{kind}, SpecError at check"
+    if show is not None and show in c.verdict:
+        print(f"  {doc['task']['formula']} ({doc['name']}): {c.verdict}", flush=True)
     return f"{kind}, check: " + ("feasible" if c.feasible else verdict_kind(c.verdict))
 
 
@@ -81,6 +85,8 @@ def main() -> int:
     ap.add_argument("--seed", type=int, default=0, help="hypothesis seed")
     ap.add_argument("--no-check", dest="check", action="store_false",
                     help="skip fspo check (loader and env steps only)")
+    ap.add_argument("--show", default=None, metavar="TEXT",
+                    help="print each case whose check verdict contains TEXT")
     args = ap.parse_args()
     counts: collections.Counter[str] = collections.Counter()
     failures: list[tuple[str, str]] = []
@@ -99,7 +105,7 @@ def main() -> int:
         doc["cost"]["limit"] = 500.0
         doc["episode"]["max_steps"] = 400
         try:
-            outcome = run_case(doc, args.check)
+            outcome = run_case(doc, args.check, args.show)
         except Exception:  # what the fuzz is for: anything but a SpecError
             failures.append((f"{formula} (arena: {template}, seed {arena_seed})",
                              traceback.format_exc()))

@@ -145,7 +145,8 @@ class GeodesicToGo:
 
 
 def middle(geometry: Any, areas: list[Any], resolution: float = 0.02) -> tuple[float, float]:
-    """A point deep inside all of `areas` (the mean of the free grid points they share), the
+    """A point deep inside all of `areas` (the mean of the free grid points they share, or
+    where that mean is not free, their free point with the most clearance), the
     first area's centre when they share none, the arena's centre for no areas at all (a
     progress letter that holds outside every region). The grid is laid over the first area, so
     the answer depends on the order of `areas`: callers pass them in a fixed order."""
@@ -161,4 +162,15 @@ def middle(geometry: Any, areas: list[Any], resolution: float = 0.02) -> tuple[f
         keep &= inside_np(a, gx, gy)
     if not keep.any():
         return float(a0.cx), float(a0.cy)
-    return float(gx[keep].mean()), float(gy[keep].mean())
+    fx, fy = gx[keep], gy[keep]
+    mx, my = float(fx.mean()), float(fy.mean())
+    if geometry.center_clearance(np.array([mx, my])) > geometry.radius:
+        return mx, my
+    # the mean of the free points need not be free (a region around an obstacle: the mean
+    # falls inside it, and a planner sent there pushes against it): the free point with the
+    # most clearance, the cheapest place to stay (the nearest the mean among equals)
+    room = geometry.center_clearance(np.stack((fx, fy), -1))
+    best = room >= room.max() - 1e-9
+    fx, fy = fx[best], fy[best]
+    k = int(np.argmin((fx - mx) ** 2 + (fy - my) ** 2))
+    return float(fx[k]), float(fy[k])

@@ -491,8 +491,11 @@ class TaskPlanner:
         path = route.waypoints[:cut + 1]
         if self.ldba and path and route.states[cut] == -1:
             # an accepting visit: on to the middle of the regions there, where staying (G F a,
-            # F G a) keeps visiting with room for the robot to stop
-            path.append(self._middle(path[-1]))
+            # F G a) keeps visiting with room for the robot to stop, where the straight way
+            # there is clear (a region around an obstacle: else the robot stays at the entry)
+            mid = self._middle(path[-1])
+            if self._clear_way(path[-1], mid):
+                path.append(mid)
         self.ctl.set_path(path)
         self.target = path[-1] if path else None
 
@@ -514,6 +517,14 @@ class TaskPlanner:
         if not names:
             return point
         return middle(self.geometry, [self.spec.region(n).area for n in names])
+
+    def _clear_way(self, a: tuple[float, float], b: tuple[float, float]) -> bool:
+        """Whether the robot's body keeps positive clearance all along the segment a-b
+        (sampled every 2 cm): pure pursuit drives such a last leg straight."""
+        n = max(2, math.ceil(math.hypot(b[0] - a[0], b[1] - a[1]) / 0.02) + 1)
+        t = np.linspace(0.0, 1.0, n)[:, None]
+        points = np.asarray(a) + t * (np.asarray(b) - np.asarray(a))
+        return bool((self.geometry.center_clearance(points) > self.spec.robot.radius).all())
 
     def _watch(self, q: int, pose: Sequence[float]) -> None:
         """Plan again after STUCK_STEPS steps without progress; PlanError after REPLANS."""
