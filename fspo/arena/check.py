@@ -257,6 +257,7 @@ def _staying_violates(automaton: Any, labels: frozenset[str]) -> int | None:
     on the way that could have saved it), or None where staying never does: the run on that
     one letter repeats a state within as many steps as the automaton has states."""
     rm = isinstance(automaton, RewardMachine)
+    labels = labels & frozenset(automaton.atoms)
     q = automaton.initial
     seen = {q}
     for step in range(1, (automaton.num_states if rm else len(automaton.states)) + 1):
