@@ -270,6 +270,53 @@ def _cheapest(terrain: Terrain, moves: Moves, q0: int, start: int, price: float,
     return None
 
 
+def hold_way(terrain: Terrain, start: int, names: frozenset[str], atoms: frozenset[str],
+             price: float = 1.0) -> list[int]:
+    """Where to stay inside the regions `names` entered at cell `start` (an accepting visit
+    that staying keeps up: G F a, F G a), and the way there: the cells, start excluded, of
+    the way through cells of positive clearance where the formula's `atoms` read exactly
+    `names` that is cheapest in all: the way as `_cheapest` prices it, plus the paper's cost
+    per step of staying, paid every step up to the time limit (`episode.max_steps`, an upper
+    bound of the steps left), at the worst cell within `TaskPlanner.HOLD` of the end (the
+    robot stops that near it). So the robot stays near the entry where that is as cheap and
+    moves away from an obstacle whose halo the entry is in. Empty: stay at `start`."""
+    clear, cost, combo, combos = terrain.clearance, terrain.cost, terrain.combo, terrain.combos
+    per_step = 1.0 / terrain.step_length
+    weight = [(c + price) * per_step for c in terrain.plan_cost]
+    dist = {start: 0.0}
+    prev: dict[int, int] = {}
+    heap = [(0.0, start)]
+    while heap:
+        g, c = heapq.heappop(heap)
+        if g > dist[c]:
+            continue
+        for off, length in terrain.offsets():
+            c2 = c + off
+            if clear[c2] <= 0.0 or terrain.labels(combos[combo[c2]][1]) & atoms != names:
+                continue
+            g2 = g + length * weight[c2]
+            if g2 < dist.get(c2, math.inf):
+                dist[c2] = g2
+                prev[c2] = c
+                heapq.heappush(heap, (g2, c2))
+    rows = terrain.ny + 2
+    reach = math.ceil(TaskPlanner.HOLD / terrain.resolution)
+    disc = [(di, dj) for di in range(-reach, reach + 1) for dj in range(-reach, reach + 1)
+            if math.hypot(di, dj) * terrain.resolution <= TaskPlanner.HOLD]
+
+    def stay_cost(c: int) -> float:
+        i, j = divmod(c, rows)
+        return max(cost[(i + di) * rows + j + dj] if 0 <= i + di < terrain.nx + 2
+                   and 0 <= j + dj < rows else 0.0 for di, dj in disc)
+
+    horizon = terrain.spec.episode.max_steps
+    best = min(dist, key=lambda c: (dist[c] + horizon * stay_cost(c), dist[c]))
+    way = [best]
+    while way[-1] != start:
+        way.append(prev[way[-1]])
+    return way[-2::-1]
+
+
 def _walk_back(prev: dict[int, int], end: int, n: int) -> list[tuple[int, int]]:
     nodes = [end]
     while nodes[-1] in prev:
@@ -377,9 +424,10 @@ class TaskPlanner:
     Over an LDBA it also chooses the epsilon-moves (the action's last entry): it takes one when
     the epsilon-successor is at least as close to an accepting visit as the state's own moves
     and survives the labels that hold now (`F G a`: jump to `G a` once inside a). Where the
-    current labels keep an accepting state accepting (`G F a` inside a), and where nothing is
-    left to do (a reward machine's accepted state, keeping going), it stops on the spot once it
-    is there, so the visits go on or the safety part is not put at risk.
+    current labels keep an accepting state accepting (`G F a` inside a), it goes on from the
+    entry to the cheapest place to stay in the regions there (`hold_way`) and stops; where
+    nothing is left to do (a reward machine's accepted state, keeping going), it stops on the
+    spot; so the visits go on or the safety part is not put at risk.
     """
 
     HOLD = 0.1  # m: within this of the route's end, a robot with nothing to gain stops
@@ -490,12 +538,7 @@ class TaskPlanner:
         cut = next((i for i, s in enumerate(route.states) if s != q), len(route.states) - 1)
         path = route.waypoints[:cut + 1]
         if self.ldba and path and route.states[cut] == -1:
-            # an accepting visit: on to the middle of the regions there, where staying (G F a,
-            # F G a) keeps visiting with room for the robot to stop, where the straight way
-            # there is clear (a region around an obstacle: else the robot stays at the entry)
-            mid = self._middle(path[-1])
-            if self._clear_way(path[-1], mid):
-                path.append(mid)
+            path.extend(self._on_from(q, path[-1]))
         self.ctl.set_path(path)
         self.target = path[-1] if path else None
 
@@ -505,6 +548,25 @@ class TaskPlanner:
             fine = Terrain.of(self.spec, self.terrain.resolution / 2)
             self._fine_grid = (fine, self._moves(self._automaton, fine))
         return self._fine_grid
+
+    def _on_from(self, q: int, entry: tuple[float, float]) -> list[tuple[float, float]]:
+        """Where the robot goes on from the entry of an accepting visit planned in q. Where
+        it stays (the state the visit leads to is accepting and keeps itself on the labels
+        there: G F a, F G a), to the cheapest place to stay in the regions there, along the
+        grid inside them (`hold_way`: near the entry where that is as cheap; away from an
+        obstacle whose halo the entry is in). Where it moves on (patrol's alternating
+        visits), toward the middle of the regions, so that it enters them properly, where the
+        straight way there is clear (a region around an obstacle: else on from the entry)."""
+        terrain = self.terrain
+        at = terrain.cell_of(*entry)
+        k = terrain.combo[at]
+        names = terrain.labels(terrain.combos[k][1]) & self.atoms
+        t = self.moves.next[q][k]
+        if names and t in self.progress.accepting and self.progress.moves[t].get(names) == t:
+            way = hold_way(terrain, at, names, self.atoms, self.price)
+            return [terrain.centre(c) for c in way]
+        mid = self._middle(entry)
+        return [mid] if self._clear_way(entry, mid) else []
 
     def _middle(self, point: tuple[float, float]) -> tuple[float, float]:
         """The middle of the regions of the task that hold at `point` (the point itself
