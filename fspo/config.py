@@ -113,6 +113,8 @@ class TrainConfig(BaseModel):
                              "left; the time limit ends it as a terminal state")
     halo_weight: NonNegative = Field(_ARENA.halo_weight,
                                      description="weight of the cost halo in geodesic steps")
+    region_halo: bool = Field(_ARENA.region_halo, description="the halo also around the "
+                              "regions the way to go keeps out of (G !h's hazard)")
     # What the agent gets beyond the paper's agent (issue 14). "map": the guide observation and
     # the halo-weighted geodesic distance to go (map knowledge: a planner's way around the
     # obstacles, kept off them). "none": the paper's agent, which observes only its own sensors,
@@ -549,6 +551,7 @@ class TrainConfig(BaseModel):
                             rm_potential=self.rm_potential, stage_weight=self.stage_weight,
                             guide=self.guide and mapped,
                             halo_weight=self.halo_weight if mapped else 0.0,
+                            region_halo=self.region_halo and mapped,
                             time_aware=self.time_aware)
 
     @property

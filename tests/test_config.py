@@ -174,8 +174,10 @@ def test_an_ldba_task_shapes_with_the_learners_gamma_unless_told(tmp_path):
 def test_aids_none_takes_out_the_map_knowledge():
     """Issue 14's unaided protocol: no guide, the straight-line distance, no halo; the rest of
     the arena options as configured."""
-    unaided = TrainConfig(aids="none", distance_weight=30.0).arena_options()
+    unaided = TrainConfig(aids="none", distance_weight=30.0, region_halo=True).arena_options()
     assert (unaided.guide, unaided.distance, unaided.halo_weight) == (False, "euclidean", 0.0)
+    assert not unaided.region_halo
+    assert TrainConfig(region_halo=True).arena_options().region_halo
     assert unaided.shaping == "rm+distance" and unaided.distance_weight == 30.0
     assert TrainConfig().arena_options() == ArenaOptions()  # "map", the default
 

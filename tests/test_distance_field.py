@@ -197,3 +197,33 @@ def test_a_forbidden_region_is_a_wall_for_the_way(tmp_path: Path) -> None:
     assert around(*path[-1]) <= 1e-9  # it arrives
     for x, y in path:
         assert not (abs(x - 2.0) < 0.2 + 0.15 - 0.06 and abs(y - 1.0) < 0.5 + 0.15 - 0.06)
+
+
+def test_with_the_region_halo_the_way_keeps_d_safe_from_a_forbidden_region(
+        tmp_path: Path) -> None:
+    """A hazard square y in [0.8, 1.2] across the way, in the 2 m high open arena: the way goes
+    over it, where the robot's centre may lie in y in [1.35, 1.85] (its body, radius 0.15, out
+    of the square and the top wall). Without the region halo it grazes the square's grown edge
+    (y ~ 1.35, the body ~0 from the square); with it (`blocked_halo`), the halo weighting
+    reads the square as it reads obstacles, and the middle of the gap, y = 1.6, keeps the body
+    0.25 m from the square and from the wall, both outside d_safe = 0.2: the way runs there."""
+    from fspo.arena.geometry import distance_to_area
+    from fspo.arena.model import Rect
+
+    hazard = Rect(2.0, 1.0, 0.4, 0.4)
+
+    def closest(f: DistanceField) -> tuple[float, float]:
+        """The body's least distance to the square and to the top wall, over the path's
+        points above the square."""
+        over = [(x, y) for x, y in descent(f, 3.5, 1.0) if abs(x - 2.0) <= 0.2]
+        assert over and (all(y > 1.2 for _, y in over) or all(y < 0.8 for _, y in over))
+        return (min(distance_to_area(hazard, x, y) for x, y in over) - 0.15,
+                min(2.0 - abs(y - 1.0) - 1.0 for _, y in over) - 0.15)
+
+    grazing, _ = field(tmp_path, OPEN, blocked=[hazard])
+    kept, _ = field(tmp_path, OPEN, blocked=[hazard], blocked_halo=True)
+    to_hazard, _ = closest(grazing)
+    assert to_hazard < 0.1
+    to_hazard, to_wall = closest(kept)
+    assert to_hazard > 0.2 - 0.05 and to_wall > 0.2 - 0.05  # a grid cell either way of 0.25
+    assert kept(3.5, 1.0) > grazing(3.5, 1.0)  # the halo lengthens the way, never shortens it

@@ -90,11 +90,12 @@ class GeodesicToGo:
 
     One `DistanceField` per region that some progress edge asks for (~0.1 s each to build):
     its way keeps the robot's body out of the regions whose label alone violates the task in
-    the states that head for that region (`Progress.avoid`).
+    the states that head for that region (`Progress.avoid`), and with `region_halo` d_safe
+    away from them as from obstacles.
     """
 
     def __init__(self, progress: Progress, geometry: Any, areas: Mapping[str, Any], cost: Any,
-                 halo_weight: float = 4.0) -> None:
+                 halo_weight: float = 4.0, region_halo: bool = False) -> None:
         targets = progress.targets
         self.targets = targets
         # One field per target region, whose way keeps out of every region forbidden in some
@@ -106,7 +107,8 @@ class GeodesicToGo:
                 blocked.setdefault(name, set()).update(progress.avoid[q])
         self._fields = {
             name: DistanceField(geometry, areas[name], cost, halo_weight=halo_weight,
-                                blocked=[areas[a] for a in sorted(avoid) if a != name])
+                                blocked=[areas[a] for a in sorted(avoid) if a != name],
+                                blocked_halo=region_halo)
             for name, avoid in sorted(blocked.items())
         }
         # per state, for each progress target: (the field of its first region or None for

@@ -194,6 +194,14 @@ def distance_to_area(area: Circle | Rect, x: float, y: float) -> float:
     return math.hypot(max(qx, 0.0), max(qy, 0.0))
 
 
+def distance_to_area_np(area: Circle | Rect, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """`distance_to_area` at arrays of points."""
+    if isinstance(area, Circle):
+        return np.maximum(0.0, np.hypot(x - area.cx, y - area.cy) - area.r)
+    qx, qy = np.abs(x - area.cx) - area.w / 2, np.abs(y - area.cy) - area.h / 2
+    return np.hypot(np.maximum(qx, 0.0), np.maximum(qy, 0.0))
+
+
 class DistanceField:
     """Geodesic distance to a region around the obstacles, on a grid, interpolated bilinearly.
 
@@ -212,7 +220,10 @@ class DistanceField:
     `G !h`'s hazard) are walls for the paths, grown by the robot's radius so that the way keeps
     its body out: without them the way to the next region ran straight through reach_avoid's
     hazard, the guide and the shaping pointed into it, and PPO learned to stand still (0 of
-    ~670 baseline episodes complete; issue 9).
+    ~670 baseline episodes complete; issue 9). With `blocked_halo` the halo weighting reads
+    the body's distance to them too: without it the way grazes them, and where a passage runs
+    between an obstacle and a blocked region (reach_avoid's legs between o1-o3 and h) it keeps
+    d_safe from the obstacle by running along the region's edge, where a small slip enters it.
     """
 
     def __init__(
@@ -223,6 +234,7 @@ class DistanceField:
         resolution: float = 0.05,
         halo_weight: float = 4.0,
         blocked: Sequence[Circle | Rect] = (),
+        blocked_halo: bool = False,
     ) -> None:
         self.resolution = res = resolution
         nx = max(2, round(geometry.width / res))
@@ -233,8 +245,12 @@ class DistanceField:
         gx, gy = np.meshgrid(xs, ys, indexing="ij")
         d = geometry.center_clearance(np.stack((gx, gy), -1)) - geometry.radius
         open_ = d > -res
-        z = np.clip(cost.sharpness * (d - cost.d_safe), -700.0, 700.0)
-        c = np.where(d <= cost.d_safe, 1.0, 1.0 / (1.0 + np.exp(z)))  # c(d) / c_max
+        near = d  # the body's distance to what its halo is read from
+        if blocked_halo:
+            for region in blocked:
+                near = np.minimum(near, distance_to_area_np(region, gx, gy) - geometry.radius)
+        z = np.clip(cost.sharpness * (near - cost.d_safe), -700.0, 700.0)
+        c = np.where(near <= cost.d_safe, 1.0, 1.0 / (1.0 + np.exp(z)))  # c(d) / c_max
         target = inside_np(area, gx, gy)
         for region in blocked:
             open_ &= target | ~inside_np(grown(region, geometry.radius), gx, gy)

@@ -93,7 +93,8 @@ def wrap_arena(env: Any, automaton: RewardMachine | LDBA, opts: ArenaOptions) ->
     diag = float(np.hypot(task.arena.width, task.arena.height))
     geodesic: GeodesicToGo | None = None
     if opts.guide or (opts.shaping == "rm+distance" and opts.distance == "geodesic"):
-        geodesic = GeodesicToGo(progress, env.geometry, areas, task.cost, opts.halo_weight)
+        geodesic = GeodesicToGo(progress, env.geometry, areas, task.cost, opts.halo_weight,
+                                opts.region_halo)
     out: gym.Env
     if isinstance(automaton, LDBA):
         out, state_key = _ldba_product(env, automaton), "ldba_state"

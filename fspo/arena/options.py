@@ -49,6 +49,9 @@ class ArenaOptions:
     # geodesic steps cost 1 + halo_weight * c(d) / c_max: > 0 leads the shaping and the guide
     # away from obstacles (a safety prior); 0 = pure path length
     halo_weight: float = 4.0
+    # the halo also around the regions a way keeps out of (`G !h`'s hazard): the way to go
+    # keeps d_safe from them as from obstacles, instead of grazing them (issue 9)
+    region_halo: bool = False
     time_aware: bool = False
 
     def __post_init__(self) -> None:
