@@ -283,6 +283,7 @@ def hold_way(terrain: Terrain, start: int, names: frozenset[str], atoms: frozens
     clear, cost, combo, combos = terrain.clearance, terrain.cost, terrain.combo, terrain.combos
     per_step = 1.0 / terrain.step_length
     weight = [(c + price) * per_step for c in terrain.plan_cost]
+    offsets = terrain.offsets()
     dist = {start: 0.0}
     prev: dict[int, int] = {}
     heap = [(0.0, start)]
@@ -290,7 +291,7 @@ def hold_way(terrain: Terrain, start: int, names: frozenset[str], atoms: frozens
         g, c = heapq.heappop(heap)
         if g > dist[c]:
             continue
-        for off, length in terrain.offsets():
+        for off, length in offsets:
             c2 = c + off
             if clear[c2] <= 0.0 or terrain.labels(combos[combo[c2]][1]) & atoms != names:
                 continue
