@@ -31,6 +31,7 @@ from fspo.arena.automaton import progress_of  # noqa: E402
 from fspo.arena.distance_to_go import GeodesicToGo, middle  # noqa: E402
 from fspo.arena.geometry import Geometry, distance_to_area, inside  # noqa: E402
 from fspo.arena.make import make_arena  # noqa: E402
+from fspo.arena.options import ArenaOptions  # noqa: E402
 from fspo.arena.render import ArenaPainter  # noqa: E402
 from fspo.arena.spec import load_task  # noqa: E402
 
@@ -64,7 +65,8 @@ def ways(spec, region_halo: bool) -> list[dict]:
     names = [r.name for r in spec.regions]
     areas = {r.name: r.area for r in spec.regions}
     progress = progress_of(automaton, geometry, names)
-    to_go = GeodesicToGo(progress, geometry, areas, spec.cost, 4.0, region_halo)
+    to_go = GeodesicToGo(progress, geometry, areas, spec.cost, ArenaOptions().halo_weight,
+                         region_halo)  # the learner's default halo weight
     start = spec.robot.start
     q, here, out = automaton.initial, (start.x, start.y), []
     for _ in range(len(progress.targets)):
