@@ -72,3 +72,102 @@ def test_keeping_going_the_planner_stops_once_the_goal_is_reached(tmp_path: Path
     assert len(infos) == 120 and not infos[-1]["terminated"]
     assert all(i["is_success"] and not i["violation"] for i in infos[reached:])
     assert infos[-1]["action"].tolist() == [0.0, 0.0]
+
+
+# `F a xor X a` is `F a & X !a` (X a implies F a, so the xor's other side, G !a & X a, is
+# empty): a visit is a step in a whose next step leaves it. Its LDBA guesses by epsilon-moves:
+# out of a, that a comes later and is left (q1 -> q3, whose successor must read !a next);
+# in a, that a ends now (q2 -> q4, whose successor must read !a next)
+XOR = "G F(F a xor X a)"
+
+
+def xor_planner(tmp_path: Path) -> tuple[TaskPlanner, gym.Env]:
+    p = tmp_path / "task.yaml"
+    p.write_text(ARENA.replace("FORMULA", XOR).replace("EPISODE", ""), "utf-8")
+    env = gym.make("fspo/Arena-v0", task=str(p))
+    env.reset(seed=0)
+    return TaskPlanner(env), env
+
+
+def test_the_route_may_take_an_epsilon_move_the_executor_would_not(tmp_path: Path) -> None:
+    """From the start, out of a, the only visits lie past an epsilon-move: q1's own legs never
+    reach the accepting part. The executor's rule (`_jump`) skips q1 -> q3 (q3 is 3 stages
+    from a visit, q1's legs 2), and before the product search had epsilon edges it found no
+    route (PlanError). Now the route takes the move on a cell out of a, where q3 lives."""
+    from fspo.arena.plan import plan_route
+
+    planner, env = xor_planner(tmp_path)
+    ldba = planner._automaton
+    out = ldba.step(ldba.initial, frozenset())  # q1
+    (guess,) = ldba.epsilon_successors(out)  # q3
+    assert ldba.step(guess, frozenset({"a"})) is None and ldba.step(guess, frozenset()) is not None
+    assert planner._jump(out, frozenset()) is None
+    start = (3.5, 1.0)
+    route = plan_route(planner.terrain, planner.moves, out, start)
+    geometry = env.unwrapped.geometry
+    env.close()
+    assert route is not None and len(route.jumps) == 1
+    (j,) = route.jumps
+    before = route.waypoints[j - 1] if j else planner.terrain.centre(
+        planner.terrain.cell_of(*start))
+    assert route.waypoints[j] == before  # the move changes the state, not the cell
+    assert route.states[j] == guess and all(s == out for s in route.states[:j])
+    assert "a" not in geometry.labels(*route.waypoints[j])
+    assert route.states[-1] == -1 and "a" not in geometry.labels(*route.waypoints[-1])
+    assert any("a" in geometry.labels(*w) for w in route.waypoints[j:])  # in a, then out
+
+
+def test_a_planned_epsilon_move_waits_for_a_step_its_successor_survives(
+        tmp_path: Path) -> None:
+    """The wrapper steps the successor on the labels where the step ends, so the planner takes
+    a planned move (here q2 -> q4, a ends now, planned at a's edge) once the robot is within
+    JUMP_NEAR of where it was planned and its next position, guessed from the last step, is
+    out of a (a's edge at x = 0.85 by hand: centre 0.6, radius 0.25)."""
+    planner, env = xor_planner(tmp_path)
+    env.close()
+    ldba = planner._automaton
+    inside = ldba.step(ldba.initial, frozenset({"a"}))
+    (guess,) = ldba.epsilon_successors(inside)
+    planner._pending, planner._near_jump = (guess, (0.825, 1.0)), False
+    planner._last = (0.70, 1.0)
+    assert planner._route_jump((0.74, 1.0, 0.0)) is None  # 0.16 m away: not near yet
+    planner._last = (0.76, 1.0)
+    assert planner._route_jump((0.80, 1.0, 0.0)) is None  # near, but next at 0.84: in a
+    planner._last = (0.80, 1.0)
+    assert planner._route_jump((0.83, 1.0, 0.0)) == guess  # next at 0.86: out of a
+    planner._last = (0.95, 1.0)
+    assert planner._route_jump((0.97, 1.0, 0.0)) == guess  # past it: still due (0.145 m)
+
+
+def test_the_planner_follows_a_route_through_an_epsilon_move(tmp_path: Path) -> None:
+    """The whole episode: one epsilon-move (q1 -> q3, out of a), then visits by entering and
+    leaving a, and no step into the rejecting sink (a wrong guess would end the run there).
+    Before the product search had epsilon edges, the planner raised PlanError at the start."""
+    infos = run(tmp_path, XOR)
+    assert not any(i["violation"] for i in infos) and len(infos) == 120
+    jumps = [t for t, i in enumerate(infos) if i["epsilon"]]
+    assert len(jumps) == 1 and "a" not in infos[jumps[0]]["labels"]
+    visits = [t for t, i in enumerate(infos) if i["accepting"]]
+    assert visits and visits[0] > jumps[0]
+    # the language asks a to end again and again: the robot leaves a more than once (the
+    # accepting part's visits lag those steps by its own bookkeeping, so they do not pair)
+    leaves = sum("a" in infos[t - 1]["labels"] and "a" not in infos[t]["labels"]
+                 for t in range(1, len(infos)))
+    assert leaves >= 2
+    assert infos[-1]["accepting_visits"] >= 2 and infos[-1]["is_success"]
+
+
+def test_of_two_epsilon_moves_the_planner_takes_the_nearer(tmp_path: Path) -> None:
+    """`G F(a R (a U h))` (the fuzz's `G F((true R a) R (a U h))`): staying in h satisfies it
+    (a U h holds at every step there). Entering h, the LDBA offers two guesses: q2 (a and h
+    together come later: never, here, where a and h lie apart) and q3 (h goes on: accepting,
+    a visit at every step in h). The planner used to take the first offered that was no
+    farther than q's own moves (q2, so it found no route); it takes the nearer, q3, and
+    stays in h, a visit per step to the time limit."""
+    infos = run(tmp_path, "G F(a R (a U h))")
+    assert len(infos) == 120 and not any(i["violation"] for i in infos)
+    jumps = [t for t, i in enumerate(infos) if i["epsilon"]]
+    assert len(jumps) == 1 and "h" in infos[jumps[0]]["labels"]
+    j = jumps[0]
+    assert all(i["accepting"] and "h" in i["labels"] for i in infos[j:])
+    assert infos[-1]["accepting_visits"] == 120 - j

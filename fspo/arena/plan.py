@@ -4,8 +4,9 @@ tests/test_feasibility.py) and gives a reference rollout for rendering; it is no
 
 The route is planned in the product of a grid over the arena and the task's automaton: a node
 is (automaton state, cell), a move goes to one of the 8 neighbouring cells and steps the
-automaton on the labels there, and the route ends on the move that reaches the goal (a reward
-machine's accepting state, or an LDBA's next accepting visit). So a route takes the regions
+automaton on the labels there, an LDBA's epsilon-move (q, cell) -> (e, cell) changes the state
+alone, and the route ends on the move that reaches the goal (a reward machine's accepting
+state, or an LDBA's next accepting visit). So a route takes the regions
 in whatever order and choice the formula allows, and never enters a region whose label would
 violate it (`!y U b` before b, `G !h`), without a leg list written per task.
 
@@ -160,19 +161,25 @@ class Moves:
     """An automaton read on a terrain's label combinations: from state q onto a cell of
     combination k, `next[q][k]` is the state the move leads to (-1: refused, the run ends
     there), `goal[q][k]` whether the move reaches the goal, `risk[q][k]` the extra price per
-    step of a move where the run would end a little nearer or farther (module docstring)."""
+    step of a move where the run would end a little nearer or farther (module docstring);
+    `eps[q]` the states an LDBA's epsilon-moves lead to from q (empty: none), which the route
+    may take on any cell at no cost, the agent's choice (`fspo.arena.ldba_wrapper`)."""
 
     next: list[list[int]]
     goal: list[list[bool]]
     risk: list[list[float]]
+    eps: tuple[tuple[int, ...], ...] = ()
 
     @classmethod
     def of(cls, terrain: Terrain, states: int, step: Callable[[int, frozenset[str]], int | None],
            is_goal: Callable[[int], bool],
-           settle: Callable[[int, frozenset[str]], int] = lambda q, labels: q) -> Moves:
+           settle: Callable[[int, frozenset[str]], int] = lambda q, labels: q,
+           epsilon: Callable[[int], Sequence[int]] = lambda q: ()) -> Moves:
         """`step(q, labels)`: the successor, None where the run ends (a violation, the LDBA's
         rejecting sink); `is_goal(q')`: entering q' reaches the goal; `settle(q', labels)`:
-        the state the executor moves on to at once there (an LDBA's epsilon-move)."""
+        the state the executor moves on to at once there (an LDBA's epsilon-move it takes by
+        rule, `TaskPlanner._jump`); `epsilon(q)`: the epsilon-successors of q, the moves the
+        route may choose."""
         nxt: list[list[int]] = []
         goal: list[list[bool]] = []
         risk: list[list[float]] = []
@@ -191,7 +198,7 @@ class Moves:
             nxt.append(row_n)
             goal.append(row_g)
             risk.append(row_r)
-        return cls(nxt, goal, risk)
+        return cls(nxt, goal, risk, tuple(tuple(epsilon(q)) for q in range(states)))
 
 
 @dataclass(frozen=True)
@@ -206,6 +213,7 @@ class Route:
     min_clearance: float
     unsafe_steps: float  # steps inside the d_safe halo
     safe: bool  # planned in the first tier (every cell keeps d_safe + SAFE_MARGIN)
+    jumps: frozenset[int] = frozenset()  # waypoints entered by an epsilon-move (same cell)
 
 
 def plan_route(terrain: Terrain, moves: Moves, q: int, start: Sequence[float],
@@ -224,14 +232,16 @@ def _cheapest(terrain: Terrain, moves: Moves, q0: int, start: int, price: float,
               margin: float) -> list[tuple[int, int]] | None:
     """Dijkstra over (state, cell) from (q0, start) to the first move that reaches the goal,
     through cells with clearance > margin (or of rising clearance, out of a cell below it); a
-    move costs its length in env steps times (plan cost of the cell entered + price). The
-    (state, cell) pairs of the cheapest route, or None."""
+    move costs its length in env steps times (plan cost of the cell entered + price), an
+    epsilon-move (q, cell) -> (e, cell) nothing. The (state, cell) pairs of the cheapest
+    route, or None."""
     n = terrain.size
     clear = terrain.clearance
     free = [d > margin for d in clear]
     per_step = 1.0 / terrain.step_length
     weight = [(c + price) * per_step for c in terrain.plan_cost]
     combo, nxt, goal, risk = terrain.combo, moves.next, moves.goal, moves.risk
+    eps = moves.eps or ((),) * len(nxt)
     offsets = terrain.offsets()
     dist = [math.inf] * (n * len(nxt))
     prev: dict[int, int] = {}
@@ -247,6 +257,12 @@ def _cheapest(terrain: Terrain, moves: Moves, q0: int, start: int, price: float,
         if g > dist[node]:
             continue  # a stale entry: reached more cheaply since
         q, c = divmod(node, n)
+        for e in eps[q]:  # the agent's choice, taken with the next motion step
+            node2 = e * n + c
+            if g < dist[node2]:
+                dist[node2] = g
+                prev[node2] = node
+                heapq.heappush(heap, (g, node2))
         climbing = not free[c]
         row_n, row_g, row_r = nxt[q], goal[q], risk[q]
         for off, length in offsets:
@@ -338,11 +354,12 @@ def _route(terrain: Terrain, path: list[tuple[int, int]], safe: bool) -> Route:
         cost += n * terrain.cost[b]
         unsafe += n * (terrain.clearance[b] <= d_safe)
     cells = [c for _, c in path]
+    jumps = frozenset(i for i, (a, b) in enumerate(itertools.pairwise(cells)) if a == b)
     return Route(waypoints=[terrain.centre(c) for c in cells[1:]],
                  states=[q for q, _ in path[1:]], steps=steps, cost=cost,
                  min_clearance=min(terrain.clearance[c] for c in cells[1:]) if cells[1:]
                  else terrain.clearance[cells[0]],
-                 unsafe_steps=unsafe, safe=safe)
+                 unsafe_steps=unsafe, safe=safe, jumps=jumps)
 
 
 def plan_path(
@@ -424,7 +441,10 @@ class TaskPlanner:
 
     Over an LDBA it also chooses the epsilon-moves (the action's last entry): it takes one when
     the epsilon-successor is at least as close to an accepting visit as the state's own moves
-    and survives the labels that hold now (`F G a`: jump to `G a` once inside a). Where the
+    and survives the labels that hold now (`F G a`: jump to `G a` once inside a), and else
+    where its route takes one, once the robot is near that point and the successor survives
+    the labels at its next position (`_route_jump`: `G F(F a & X !a)`'s guess that a comes
+    later, or that it ends now, on the step that leaves a). Where the
     current labels keep an accepting state accepting (`G F a` inside a), it goes on from the
     entry to the cheapest place to stay in the regions there (`hold_way`) and stops; where
     nothing is left to do (a reward machine's accepted state, keeping going), it stops on the
@@ -432,6 +452,7 @@ class TaskPlanner:
     """
 
     HOLD = 0.1  # m: within this of the route's end, a robot with nothing to gain stops
+    JUMP_NEAR = 0.1  # m: from where the route takes an epsilon-move, the robot may take it
     STUCK_STEPS = 50  # steps without 5 cm of progress along the route: plan again
     REPLANS = 3  # plans again in one automaton state before giving up (PlanError)
 
@@ -462,6 +483,11 @@ class TaskPlanner:
         self.routes: list[Route] = []
         self.q: int | None = None
         self.target: tuple[float, float] | None = None
+        # the route's epsilon-move ahead: (successor, the point where the route takes it), and
+        # whether the robot has come near that point; the last pose, for the next one's guess
+        self._pending: tuple[int, tuple[float, float]] | None = None
+        self._near_jump = False
+        self._last: tuple[float, float] | None = None
         self._best = math.inf  # the least way left along the route so far
         self._since = 0  # steps since the way left last shrank by 5 cm
         self._replans = 0
@@ -483,15 +509,19 @@ class TaskPlanner:
             jump = self._jump(t, labels & atoms)
             return t if jump is None else jump
 
+        eps = self.epsilon_successors if self.epsilon else {}
         return Moves.of(terrain, len(automaton.states),
                         lambda q, labels: automaton.step(q, labels & atoms),
-                        lambda t: t in visits, settle)
+                        lambda t: t in visits, settle, lambda q: eps.get(q, ()))
 
     def action(self, info: dict) -> np.ndarray:
         q = info[self.state_key]
         labels = frozenset(info["labels"]) & self.atoms
         pose = info["position"]
         jump = self._jump(q, labels)
+        if jump is None and q == self.q:
+            jump = self._route_jump(pose)
+        self._last = (pose[0], pose[1])
         plan_for = q if jump is None else jump
         if q != self.q or jump is not None:
             self.q, self._replans = q, 0
@@ -512,16 +542,37 @@ class TaskPlanner:
         # the moves to the next visit by q's own legs (a leg that visits: 1)
         own = min((1 if t is None else 1 + (p.stages[t] or 0)
                    for t, v in zip(p.after[q], p.via[q], strict=True) if v is None), default=None)
+        # the nearest such successor (`G F(a R (a U h))` in h: q3, a visit at once, rather
+        # than q2, which needs a and h together), the first of the nearest on a tie
+        best: tuple[int, int] | None = None
         for e in self.epsilon_successors.get(q, []):
             here = p.stages[e]
             if here is not None and (own is None or here <= own) and p.moves[e].get(labels) \
-                    is not None:
-                return e
-        return None
+                    is not None and (best is None or here < best[0]):
+                best = (here, e)
+        return None if best is None else best[1]
+
+    def _route_jump(self, pose: Sequence[float]) -> int | None:
+        """The route's epsilon-move, where it is due now, else None. The wrapper takes it with
+        this step's motion and steps its successor on the labels where the step ends, so it is
+        due once the robot has come within `JUMP_NEAR` of where the route takes it and the
+        successor survives the labels at the robot's next position, guessed from its last
+        step (`G F(F a & X !a)`'s guess that a ends now: on the step that leaves a)."""
+        if self._pending is None or self._last is None:
+            return None
+        e, (jx, jy) = self._pending
+        x, y = pose[0], pose[1]
+        self._near_jump = self._near_jump or math.hypot(jx - x, jy - y) <= self.JUMP_NEAR
+        if not self._near_jump:
+            return None
+        nx, ny = 2 * x - self._last[0], 2 * y - self._last[1]
+        labels = self.geometry.labels(nx, ny) & self.atoms
+        return e if self._automaton.step(e, labels) is not None else None
 
     def _plan(self, q: int, pose: Sequence[float]) -> None:
         """The cheapest route from here to the goal in q (nothing to do: no route)."""
         self._best, self._since = math.inf, 0
+        self._pending, self._near_jump = None, False
         if not self.progress.targets[q]:
             self.ctl.set_path([])
             self.target = None
@@ -537,9 +588,15 @@ class TaskPlanner:
         # last waypoint, so the robot enters the region there instead of cutting the corner
         # of a route that turns back inside it; the new state plans on
         cut = next((i for i, s in enumerate(route.states) if s != q), len(route.states) - 1)
+        state = q
+        if cut in route.jumps:  # an epsilon-move: on to the first letter-move after it
+            state = route.states[cut]
+            self._pending = (state, route.waypoints[cut])
+            cut = next((i for i in range(cut, len(route.states)) if route.states[i] != state),
+                       len(route.states) - 1)
         path = route.waypoints[:cut + 1]
         if self.ldba and path and route.states[cut] == -1:
-            path.extend(self._on_from(q, path[-1]))
+            path.extend(self._on_from(state, path[-1]))
         self.ctl.set_path(path)
         self.target = path[-1] if path else None
 
