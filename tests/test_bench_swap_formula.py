@@ -45,3 +45,15 @@ def test_a_formula_over_a_region_the_file_lacks_is_reported_not_written(tmp_path
     source = SUITE / "holdout-17-reach_avoid.yaml"
     assert swap.main([str(source), "--formula", "F G z", "--out", str(tmp_path)]) == 1
     assert list(tmp_path.iterdir()) == []
+
+
+def test_the_shipped_epsilon_tasks_are_what_the_script_writes() -> None:
+    """bench/suite-eps/ (the README's epsilon-move table) is reproducible from the suite."""
+    swap = load("swap_formula")
+    formulas = {"fga": "F G a & G !h", "fgab": "(F G a | F G b) & G !h"}
+    shipped = sorted((SUITE.parent / "suite-eps").glob("*.yaml"))
+    assert len(shipped) == 8
+    for path in shipped:
+        base, suffix = path.stem.rsplit("-", 1)
+        name, text = swap.swap(SUITE / f"{base}.yaml", formulas[suffix], 400, suffix)
+        assert name == path.stem and text == path.read_text("utf-8"), path.name
