@@ -50,9 +50,10 @@ def test_a_formula_over_a_region_the_file_lacks_is_reported_not_written(tmp_path
 def test_the_shipped_epsilon_tasks_are_what_the_script_writes() -> None:
     """bench/suite-eps/ (the README's epsilon-move table) is reproducible from the suite."""
     swap = load("swap_formula")
-    formulas = {"fga": "F G a & G !h", "fgab": "(F G a | F G b) & G !h"}
+    formulas = {"fga": "F G a & G !h", "fgab": "(F G a | F G b) & G !h",
+                "xor": "G F(F a xor X a) & G !h", "recur": "G F a & F G !b & G !h"}
     shipped = sorted((SUITE.parent / "suite-eps").glob("*.yaml"))
-    assert len(shipped) == 8
+    assert len(shipped) == 12
     for path in shipped:
         base, suffix = path.stem.rsplit("-", 1)
         name, text = swap.swap(SUITE / f"{base}.yaml", formulas[suffix], 400, suffix)
