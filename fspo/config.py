@@ -186,9 +186,13 @@ class TrainConfig(BaseModel):
     # by gamma_B on accepting steps and by gamma elsewhere; with a reward on accepting steps
     # the value tends to the probability of satisfying the formula as gamma -> 1 with
     # (1 - gamma) / (1 - gamma_B) -> 0. No effect on tasks without accepting steps (RM tasks).
+    # 0.97, not 0.9: once a persistence guess is taken (F G a), every step is a visit, and
+    # under 0.9 the visits beyond the next ten or so were worth nothing to the learner, so
+    # leaving a after the guess cost it little; the stochastic policy did (tune-18 F G a: 77 %
+    # and 91 % satisfied under 0.9, 100 % under 0.97; README, "The agent's epsilon-moves").
     gamma_accepting: Discount | None = Field(
-        0.9, description="discount gamma_B of steps that visit an accepting LDBA state (null: "
-        "gamma)")
+        0.97, description="discount gamma_B of steps that visit an accepting LDBA state "
+        "(null: gamma)")
     gae_lambda: float = Field(0.95, ge=0, le=1, description="GAE lambda")
     # Networks (Sec. III: Gaussian policy; critics for R, C, D).
     hidden: TupleOf[Width] = Field(
