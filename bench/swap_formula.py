@@ -6,11 +6,11 @@ do not draw (`F G a`, a choice of guesses: the LDBA's epsilon-moves, issue 9).
 
 Each task file keeps its arena, start and the regions the new formula names (its atoms must
 name regions of the file); its formula becomes `--formula`, `episode.max_steps` `--steps`,
-and `cost.limit` is set
-as the generator sets it (`fspo.arena.generate.settle`, the suite's rule: 1.5 times the
-cheapest episode the planner found, at least 50 more), so the limit is feasible by the
-planner's check. It writes NAME-SUFFIX.yaml under `--out` and prints the check's verdict; a
-file the generator would reject is reported and not written (exit status: their number).
+and `cost.limit` is set as the generator sets it (`fspo.arena.generate.settle`, the suite's
+rule: 1.5 times the cheapest episode the planner found, at least 50 more), so the limit is
+feasible by the planner's check. It writes NAME-SUFFIX.yaml under `--out` and prints the
+check's verdict; a file the generator would reject is reported and not written (exit status:
+their number).
 """
 
 from __future__ import annotations

@@ -168,7 +168,7 @@ class Moves:
     next: list[list[int]]
     goal: list[list[bool]]
     risk: list[list[float]]
-    eps: tuple[tuple[int, ...], ...] = ()
+    eps: tuple[tuple[int, ...], ...]
 
     @classmethod
     def of(cls, terrain: Terrain, states: int, step: Callable[[int, frozenset[str]], int | None],
@@ -241,7 +241,7 @@ def _cheapest(terrain: Terrain, moves: Moves, q0: int, start: int, price: float,
     per_step = 1.0 / terrain.step_length
     weight = [(c + price) * per_step for c in terrain.plan_cost]
     combo, nxt, goal, risk = terrain.combo, moves.next, moves.goal, moves.risk
-    eps = moves.eps or ((),) * len(nxt)
+    eps = moves.eps
     offsets = terrain.offsets()
     dist = [math.inf] * (n * len(nxt))
     prev: dict[int, int] = {}
