@@ -91,9 +91,10 @@ def xor_planner(tmp_path: Path) -> tuple[TaskPlanner, gym.Env]:
 
 def test_the_route_may_take_an_epsilon_move_the_executor_would_not(tmp_path: Path) -> None:
     """From the start, out of a, the only visits lie past an epsilon-move: q1's own legs never
-    reach the accepting part. The executor's rule (`_jump`) skips q1 -> q3 (q3 is 3 stages
-    from a visit, q1's legs 2), and before the product search had epsilon edges it found no
-    route (PlanError). Now the route takes the move on a cell out of a, where q3 lives."""
+    reach the accepting part. The executor's rule on entry (`Guesses.at_entry`) skips q1 -> q3
+    (q3 is 3 stages from a visit, q1's legs 2), and before the product search had epsilon
+    edges it found no route (PlanError). Now the route takes the move on a cell out of a,
+    where q3 lives."""
     from fspo.arena.plan import plan_route
 
     planner, env = xor_planner(tmp_path)
@@ -101,7 +102,7 @@ def test_the_route_may_take_an_epsilon_move_the_executor_would_not(tmp_path: Pat
     out = ldba.step(ldba.initial, frozenset())  # q1
     (guess,) = ldba.epsilon_successors(out)  # q3
     assert ldba.step(guess, frozenset({"a"})) is None and ldba.step(guess, frozenset()) is not None
-    assert planner._jump(out, frozenset()) is None
+    assert planner.guesses.at_entry(out, frozenset()) is None
     start = (3.5, 1.0)
     route = plan_route(planner.terrain, planner.moves, out, start)
     geometry = env.unwrapped.geometry
@@ -128,15 +129,16 @@ def test_a_planned_epsilon_move_waits_for_a_step_its_successor_survives(
     ldba = planner._automaton
     inside = ldba.step(ldba.initial, frozenset({"a"}))
     (guess,) = ldba.epsilon_successors(inside)
-    planner._pending, planner._near_jump = (guess, (0.825, 1.0)), False
-    planner._last = (0.70, 1.0)
-    assert planner._route_jump((0.74, 1.0, 0.0)) is None  # 0.16 m away: not near yet
-    planner._last = (0.76, 1.0)
-    assert planner._route_jump((0.80, 1.0, 0.0)) is None  # near, but next at 0.84: in a
-    planner._last = (0.80, 1.0)
-    assert planner._route_jump((0.83, 1.0, 0.0)) == guess  # next at 0.86: out of a
-    planner._last = (0.95, 1.0)
-    assert planner._route_jump((0.97, 1.0, 0.0)) == guess  # past it: still due (0.145 m)
+    g = planner.guesses
+    g.expect(guess, (0.825, 1.0))
+    g.last = (0.70, 1.0)
+    assert g.due((0.74, 1.0, 0.0)) is None  # 0.16 m away: not near yet
+    g.last = (0.76, 1.0)
+    assert g.due((0.80, 1.0, 0.0)) is None  # near, but next at 0.84: in a
+    g.last = (0.80, 1.0)
+    assert g.due((0.83, 1.0, 0.0)) == guess  # next at 0.86: out of a
+    g.last = (0.95, 1.0)
+    assert g.due((0.97, 1.0, 0.0)) == guess  # past it: still due (0.145 m)
 
 
 def test_the_planner_follows_a_route_through_an_epsilon_move(tmp_path: Path) -> None:

@@ -42,6 +42,7 @@ from typing import Any
 import numpy as np
 
 from fspo.arena.geometry import Geometry, grown, inside_np
+from fspo.arena.guesses import Guesses
 from fspo.arena.model import Circle, Rect, TaskSpec, cost_of_distance
 
 SAFE_MARGIN = 0.01  # m beyond d_safe at the cells' centres (the first tier)
@@ -178,7 +179,7 @@ class Moves:
         """`step(q, labels)`: the successor, None where the run ends (a violation, the LDBA's
         rejecting sink); `is_goal(q')`: entering q' reaches the goal; `settle(q', labels)`:
         the state the executor moves on to at once there (an LDBA's epsilon-move it takes by
-        rule, `TaskPlanner._jump`); `epsilon(q)`: the epsilon-successors of q, the moves the
+        rule, `Guesses.at_entry`); `epsilon(q)`: the epsilon-successors of q, the moves the
         route may choose."""
         nxt: list[list[int]] = []
         goal: list[list[bool]] = []
@@ -439,12 +440,10 @@ class TaskPlanner:
     docstring), planned again whenever the automaton state changes or the robot stops making
     progress along it; `routes` keeps every route planned.
 
-    Over an LDBA it also chooses the epsilon-moves (the action's last entry): it takes one when
-    the epsilon-successor is at least as close to an accepting visit as the state's own moves
-    and survives the labels that hold now (`F G a`: jump to `G a` once inside a), and else
-    where its route takes one, once the robot is near that point and the successor survives
-    the labels at its next position (`_route_jump`: `G F(F a & X !a)`'s guess that a comes
-    later, or that it ends now, on the step that leaves a). Where the
+    Over an LDBA it also chooses the epsilon-moves (the action's last entry), by the two
+    rules of `fspo.arena.guesses.Guesses`: on a state's entry, where the guess is as close to
+    a visit as staying (`F G a`: jump to `G a` once inside a), and else where its route takes
+    one (`G F(F a xor X a)`: on the step that leaves a). Where the
     current labels keep an accepting state accepting (`G F a` inside a), it goes on from the
     entry to the cheapest place to stay in the regions there (`hold_way`) and stops; where
     nothing is left to do (a reward machine's accepted state, keeping going), it stops on the
@@ -471,9 +470,8 @@ class TaskPlanner:
         # the epsilon entry of the action: only over an LDBA that has epsilon-moves
         self.epsilon = (self.ldba
                         and env.action_space.shape[0] > env.unwrapped.action_space.shape[0])
-        self.epsilon_successors = ({q: sorted(automaton.epsilon_successors(q))
-                                    for q in range(len(automaton.states))}
-                                   if self.ldba else {})
+        self.guesses = (Guesses(automaton, self.progress, self.geometry, self.atoms,
+                                self.JUMP_NEAR) if self.ldba else None)
         self.price = price
         self.terrain = Terrain.of(self.spec, resolution)
         self._automaton = automaton
@@ -483,11 +481,6 @@ class TaskPlanner:
         self.routes: list[Route] = []
         self.q: int | None = None
         self.target: tuple[float, float] | None = None
-        # the route's epsilon-move ahead: (successor, the point where the route takes it), and
-        # whether the robot has come near that point; the last pose, for the next one's guess
-        self._pending: tuple[int, tuple[float, float]] | None = None
-        self._near_jump = False
-        self._last: tuple[float, float] | None = None
         self._best = math.inf  # the least way left along the route so far
         self._since = 0  # steps since the way left last shrank by 5 cm
         self._replans = 0
@@ -504,12 +497,14 @@ class TaskPlanner:
             return Moves.of(terrain, automaton.num_states, step,
                             lambda t: t in automaton.accepting)
         visits = self.progress.accepting
+        guesses = self.guesses
+        assert guesses is not None
 
         def settle(t: int, labels: frozenset[str]) -> int:
-            jump = self._jump(t, labels & atoms)
+            jump = guesses.at_entry(t, labels & atoms)
             return t if jump is None else jump
 
-        eps = self.epsilon_successors if self.epsilon else {}
+        eps = guesses.successors if self.epsilon else {}
         return Moves.of(terrain, len(automaton.states),
                         lambda q, labels: automaton.step(q, labels & atoms),
                         lambda t: t in visits, settle, lambda q: eps.get(q, ()))
@@ -518,10 +513,12 @@ class TaskPlanner:
         q = info[self.state_key]
         labels = frozenset(info["labels"]) & self.atoms
         pose = info["position"]
-        jump = self._jump(q, labels)
-        if jump is None and q == self.q:
-            jump = self._route_jump(pose)
-        self._last = (pose[0], pose[1])
+        jump = None
+        if self.guesses is not None:
+            jump = self.guesses.at_entry(q, labels)
+            if jump is None and q == self.q:
+                jump = self.guesses.due(pose)
+            self.guesses.saw(pose)
         plan_for = q if jump is None else jump
         if q != self.q or jump is not None:
             self.q, self._replans = q, 0
@@ -530,49 +527,15 @@ class TaskPlanner:
         if not hold:
             self._watch(plan_for, pose)
         move = np.zeros(2, dtype=np.float32) if hold else self.ctl.action(pose)
-        if not self.epsilon:
+        if not self.epsilon or self.guesses is None:
             return move
-        successors = self.epsilon_successors.get(q, [])
-        u = -1.0 if jump is None else (successors.index(jump) + 0.5) / len(successors)
-        return np.append(move, np.float32(u)).astype(np.float32)
-
-    def _jump(self, q: int, labels: frozenset[str]) -> int | None:
-        """The epsilon-successor worth taking in q now, or None (class docstring)."""
-        p = self.progress
-        # the moves to the next visit by q's own legs (a leg that visits: 1)
-        own = min((1 if t is None else 1 + (p.stages[t] or 0)
-                   for t, v in zip(p.after[q], p.via[q], strict=True) if v is None), default=None)
-        # the nearest such successor (`G F(a R (a U h))` in h: q3, a visit at once, rather
-        # than q2, which needs a and h together), the first of the nearest on a tie
-        best: tuple[int, int] | None = None
-        for e in self.epsilon_successors.get(q, []):
-            here = p.stages[e]
-            if here is not None and (own is None or here <= own) and p.moves[e].get(labels) \
-                    is not None and (best is None or here < best[0]):
-                best = (here, e)
-        return None if best is None else best[1]
-
-    def _route_jump(self, pose: Sequence[float]) -> int | None:
-        """The route's epsilon-move, where it is due now, else None. The wrapper takes it with
-        this step's motion and steps its successor on the labels where the step ends, so it is
-        due once the robot has come within `JUMP_NEAR` of where the route takes it and the
-        successor survives the labels at the robot's next position, guessed from its last
-        step (`G F(F a & X !a)`'s guess that a ends now: on the step that leaves a)."""
-        if self._pending is None or self._last is None:
-            return None
-        e, (jx, jy) = self._pending
-        x, y = pose[0], pose[1]
-        self._near_jump = self._near_jump or math.hypot(jx - x, jy - y) <= self.JUMP_NEAR
-        if not self._near_jump:
-            return None
-        nx, ny = 2 * x - self._last[0], 2 * y - self._last[1]
-        labels = self.geometry.labels(nx, ny) & self.atoms
-        return e if self._automaton.step(e, labels) is not None else None
+        return np.append(move, np.float32(self.guesses.entry(q, jump))).astype(np.float32)
 
     def _plan(self, q: int, pose: Sequence[float]) -> None:
         """The cheapest route from here to the goal in q (nothing to do: no route)."""
         self._best, self._since = math.inf, 0
-        self._pending, self._near_jump = None, False
+        if self.guesses is not None:
+            self.guesses.expect(None)
         if not self.progress.targets[q]:
             self.ctl.set_path([])
             self.target = None
@@ -591,7 +554,8 @@ class TaskPlanner:
         state = q
         if cut in route.jumps:  # an epsilon-move: on to the first letter-move after it
             state = route.states[cut]
-            self._pending = (state, route.waypoints[cut])
+            assert self.guesses is not None
+            self.guesses.expect(state, route.waypoints[cut])
             cut = next((i for i in range(cut, len(route.states)) if route.states[i] != state),
                        len(route.states) - 1)
         path = route.waypoints[:cut + 1]
