@@ -2,6 +2,7 @@
 
     python bench/suite.py generate                  # (re)write bench/suite/ from the seeds
     python bench/suite.py run --split holdout --limit 4 --vector sync
+    python bench/suite.py run --suite bench/suite-patterns --split all --shuffle 0 --shard 0/2
     python bench/suite.py table runs/a/suite.json runs/b/suite.json --suite bench/suite-fresh \
         bench/suite-fresh2 --png tasks.png     # several runs' tasks in one table and figure
 
@@ -220,12 +221,27 @@ def _manifest(folder: Path = SUITE_DIR) -> dict[str, dict]:
             yaml.safe_load((folder / "manifest.yaml").read_text())}
 
 
+def selected(manifest: dict[str, dict], split: str, tasks: list[str], limit: int,
+             shuffle: int | None = None, shard: str = "0/1") -> list[str]:
+    """The tasks `run` trains, in its order: those of `split` ("all": every one) whose name
+    has one of `tasks` (none: any), in the manifest's order or, with `shuffle`, in a random
+    order drawn from that seed (so a run cut short has trained a random sample); the shard
+    "I/N" keeps every N-th from the I-th (two runs at once: 0/2 and 1/2); at most `limit`."""
+    import random
+
+    names = [n for n in manifest if (split in ("all", manifest[n]["split"]))]
+    if tasks:
+        names = [n for n in names if any(t in n for t in tasks)]
+    if shuffle is not None:
+        random.Random(shuffle).shuffle(names)
+    i, n = (int(v) for v in shard.split("/"))
+    names = names[i::n]
+    return names[:limit] if limit else names
+
+
 def run(args: argparse.Namespace) -> int:
     manifest = _manifest(args.suite)
-    names = [n for n in manifest if (args.split in ("all", manifest[n]["split"]))]
-    if args.tasks:
-        names = [n for n in names if any(t in n for t in args.tasks)]
-    names = names[: args.limit] if args.limit else names
+    names = selected(manifest, args.split, args.tasks, args.limit, args.shuffle, args.shard)
     out = Path(args.out)
     rows = []
     for name in names:
@@ -259,6 +275,10 @@ def main(argv: list[str] | None = None) -> int:
                     "draw's split name")
     tr.add_argument("--tasks", nargs="*", default=[], help="only tasks whose name has one of these")
     tr.add_argument("--limit", type=int, default=0, help="at most this many tasks (0: all)")
+    tr.add_argument("--shuffle", type=int, default=None, metavar="SEED", help="train the tasks "
+                    "in a random order drawn from SEED (default: the manifest's order)")
+    tr.add_argument("--shard", default="0/1", metavar="I/N", help="every N-th task from the "
+                    "I-th of that order (two runs at once: 0/2 and 1/2)")
     tr.add_argument("--vector", choices=["auto", "async", "sync"], default="auto")
     tr.add_argument("--budget", type=float, default=BUDGET_S,
                     help="seconds per training before it is killed (the issue's 15 minutes)")

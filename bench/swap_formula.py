@@ -27,7 +27,15 @@ from ltl2rm.parser import parse
 
 def swap(path: Path, formula: str, steps: int, suffix: str) -> tuple[str, str] | Rejected:
     """The task file at `path` with `formula` and `steps`, settled: (name, YAML text)."""
-    task = yaml.safe_load(path.read_text("utf-8"))
+    return swap_task(yaml.safe_load(path.read_text("utf-8")), formula, steps, suffix,
+                     f"{path.name} with the formula {formula!r} (bench/swap_formula.py)")
+
+
+def swap_task(task: dict, formula: str, steps: int, suffix: str, note: str
+              ) -> tuple[str, str] | Rejected:
+    """A task file's mapping with `formula` and `steps`, settled: (name, YAML text headed by
+    `note` and the check's verdict)."""
+    task = dict(task)
     task["name"] = f"{task['name']}-{suffix}"
     task["task"] = {**task["task"], "formula": formula}
     task["episode"] = {**task.get("episode", {}), "max_steps": steps}
@@ -41,8 +49,7 @@ def swap(path: Path, formula: str, steps: int, suffix: str) -> tuple[str, str] |
     if isinstance(outcome, Rejected):
         return outcome
     text, check = outcome
-    header = (f"# {path.name} with the formula {formula!r} (bench/swap_formula.py)\n"
-              f"# fspo check: {check.verdict}\n")
+    header = f"# {note}\n# fspo check: {check.verdict}\n"
     return task["name"], header + text
 
 

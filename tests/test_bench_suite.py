@@ -52,3 +52,16 @@ def test_two_runs_two_suites_one_table_and_a_figure(tmp_path, capsys) -> None:
     assert tasks == ["a-0", "a-1", "b-0", "b-1"]  # joined, in name order
     assert out.count("| 100.0 |") == 4  # every task's limit, from either manifest
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_the_selection_shuffles_by_seed_and_shards_without_overlap() -> None:
+    suite = load("suite")
+    manifest = {f"t-{i}": {"split": "x" if i % 3 else "y"} for i in range(12)}
+    assert suite.selected(manifest, "y", [], 0) == ["t-0", "t-3", "t-6", "t-9"]
+    assert suite.selected(manifest, "all", ["t-1"], 0) == ["t-1", "t-10", "t-11"]
+    order = suite.selected(manifest, "all", [], 0, shuffle=5)
+    assert sorted(order) == sorted(manifest) and order != list(manifest)
+    assert order == suite.selected(manifest, "all", [], 0, shuffle=5)  # the seed repeats it
+    halves = [suite.selected(manifest, "all", [], 0, 5, f"{i}/2") for i in (0, 1)]
+    assert halves[0] == order[0::2] and halves[1] == order[1::2]
+    assert suite.selected(manifest, "all", [], 2, 5, "1/2") == order[1:4:2]

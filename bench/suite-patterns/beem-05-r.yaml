@@ -1,0 +1,19 @@
+# beem pattern 5: '(p0 U p1) -> ((p2 U p3) | Gp2)' on the arena of sequence seed 9005, attempt 0 (bench/patterns.py)
+# fspo check: feasible (cheapest route found costs 10, limit 60)
+name: beem-05-r
+
+arena: {size: [3.9, 5.2]}
+robot: {radius: 0.15, start: {position: [0.86, 2.83], heading: 0.25}}
+obstacles:
+  - {name: o1, shape: box, center: [1.83, 3.37], size: [0.75, 0.23], yaw: 1.83}
+  - {name: o2, shape: cylinder, center: [2.04, 3.29], radius: 0.34}
+  - {name: o3, shape: box, center: [0.57, 0.3], size: [0.48, 0.6]}
+  - {name: o4, shape: box, center: [2.24, 2.95], size: [0.43, 0.85]}
+regions:
+  a: {shape: rect, center: [2.62, 0.88], size: [0.62, 0.62], color: blue}
+  b: {shape: circle, center: [1.76, 4.42], radius: 0.33, color: yellow}
+  c: {shape: rect, center: [3.36, 1.89], size: [0.56, 0.56], color: green}
+  d: {shape: rect, center: [1.42, 1.11], size: [0.64, 0.64], color: purple}
+task: {formula: "((a U b) -> ((c U d) | Gc)) & G F a"}
+cost: {d_safe: 0.2, limit: 60.0}
+episode: {max_steps: 400}

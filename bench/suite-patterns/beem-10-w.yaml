@@ -1,0 +1,19 @@
+# beem pattern 10: '!(!(p0 | p1) U p2) & G(p3 -> !(!(p0 | p1) U p2))' on the arena of sequence seed 9010, attempt 0 (bench/patterns.py)
+# fspo check: feasible (cheapest route found costs 2, limit 60)
+name: beem-10-w
+
+arena: {size: [4.3, 4.9]}
+robot: {radius: 0.15, start: {position: [2.99, 1.13], heading: -1.77}}
+obstacles:
+  - {name: o1, shape: box, center: [1.34, 4.36], size: [0.43, 1.08]}
+  - {name: o2, shape: box, center: [3.4, 3.04], size: [0.3, 0.32], yaw: 0.92}
+  - {name: o3, shape: box, center: [2.04, 2.56], size: [0.87, 0.35], yaw: 1.19}
+  - {name: o4, shape: box, center: [1.23, 1.3], size: [0.8, 0.22], yaw: 2.67}
+regions:
+  a: {shape: circle, center: [1.18, 2.76], radius: 0.37, color: blue}
+  b: {shape: circle, center: [2.64, 4.29], radius: 0.28, color: yellow}
+  c: {shape: circle, center: [3.66, 3.77], radius: 0.28, color: green}
+  d: {shape: circle, center: [0.87, 0.72], radius: 0.32, color: purple}
+task: {formula: "!(!(a | b) U c) & G(d -> !(!(a | b) U c))"}
+cost: {d_safe: 0.15, limit: 60.0}
+episode: {max_steps: 400}
