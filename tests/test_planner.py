@@ -74,6 +74,65 @@ def test_keeping_going_the_planner_stops_once_the_goal_is_reached(tmp_path: Path
     assert infos[-1]["action"].tolist() == [0.0, 0.0]
 
 
+def test_with_nothing_to_do_the_planner_leaves_the_halo_before_it_stops(tmp_path: Path) -> None:
+    """`G !h` asks nothing but to stay out of h, to the time limit. Started 0.30 m (body
+    surface) from the bottom wall, standing there costs 50 / (1 + e^(10 (0.30 - 0.2))) = 13.4
+    a step, 1,609 over the 120 steps. The planner goes to the cheapest place to stay (toward
+    the middle, 0.85 m from both long walls: 0.08 a step) and stops there."""
+    import math
+
+    standing = 120 * 50 / (1 + math.exp(10 * (0.30 - 0.2)))
+    p = tmp_path / "task.yaml"
+    p.write_text(ARENA.replace("FORMULA", "G !h").replace("EPISODE", "")
+                 .replace("[3.5, 1.0]", "[3.5, 0.45]"), "utf-8")
+    env = gym.make("fspo/Arena-v0", task=str(p))
+    _, info = env.reset(seed=0)
+    planner = TaskPlanner(env)
+    infos = []
+    for _ in range(200):
+        _, _, term, trunc, info = env.step(planner.action(info))
+        infos.append(info)
+        if term or trunc:
+            break
+    env.close()
+    assert len(infos) == 120 and all(i["is_success"] for i in infos)
+    assert sum(i["cost"] for i in infos) < 0.2 * standing
+    assert infos[-1]["cost"] < 0.5  # 0.5 a step: more than 0.47 m from every wall
+    x, y = infos[-1]["position"][:2]
+    assert abs(x - infos[-2]["position"][0]) < 1e-3 and abs(y - infos[-2]["position"][1]) < 1e-3
+
+
+def test_on_a_tie_the_route_chooses_the_guess_not_the_entry_rule(tmp_path: Path) -> None:
+    """`G((a & !b & F b) -> (!c U b)) & G F a` (Dwyer et al.'s "after Q until R" precedence
+    pattern, again and again: bench/patterns.py dac-03-r). Its LDBA offers at the start a guess
+    whose next visit is as many moves away as the start's own (a, then b; against a, then a
+    with the guess "b never comes", made inside a). The entry rule took it on that tie, and
+    then every visit needed a trip to b. Now a tie is left to the route, which stays in a with
+    the other guess: a visit a step once inside."""
+    p = tmp_path / "task.yaml"
+    p.write_text(ARENA.replace("FORMULA", "G((a & !b & F b) -> (!c U b)) & G F a")
+                 .replace("EPISODE", "").replace(
+                     "regions:\n", "regions:\n  b: {shape: circle, center: [2.0, 1.65], "
+                     "radius: 0.2, color: green}\n  c: {shape: circle, center: [3.5, 1.7], "
+                     "radius: 0.2, color: yellow}\n"), "utf-8")
+    env = gym.make("fspo/Arena-v0", task=str(p))
+    _, info = env.reset(seed=0)
+    planner = TaskPlanner(env)
+    infos = []
+    for _ in range(120):
+        action = planner.action(info)
+        _, _, term, trunc, info = env.step(action)
+        infos.append({**info, "action": action})
+        if term or trunc:
+            break
+    env.close()
+    assert infos[0]["action"][-1] <= 0.0  # no guess at the start
+    inside = next(t for t, i in enumerate(infos) if "a" in i["labels"])
+    assert not any("b" in i["labels"] for i in infos)
+    assert infos[-1]["accepting_visits"] >= len(infos) - inside - 2
+    assert all(i["accepting"] for i in infos[inside + 2:])
+
+
 # `F a xor X a` is `F a & X !a` (X a implies F a, so the xor's other side, G !a & X a, is
 # empty): a visit is a step in a whose next step leaves it. Its LDBA guesses by epsilon-moves:
 # out of a, that a comes later and is left (q1 -> q3, whose successor must read !a next);

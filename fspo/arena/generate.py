@@ -12,7 +12,8 @@ regions placed in free space, a start, and a formula from a template:
 Then `fspo check` sets what the issue asks to be set from the cheapest route: `d_safe` is the
 drawn one, or the next smaller of `D_SAFES` while no route found keeps out of the halo;
 `episode.max_steps` is twice the planner's steps (a learner needs room to explore; patrol:
-800, and the planner must make `MIN_VISITS` visits); `cost.limit` is 1.5 times the cheapest
+800, and the planner must make `MIN_VISITS` visits; an episode that runs to its time limit,
+as a reward machine's that keeps going, keeps its length); `cost.limit` is 1.5 times the cheapest
 episode found, and at least 50 more (about one step inside the halo: a limit of 12 on a route
 that costs 8 would count a single wobble near a wall as a violation). The final task is checked
 again and must be feasible. A draw is rejected, and the next attempt drawn from the same seed,
@@ -284,10 +285,12 @@ def settle(task: dict[str, Any], template: str,
     r = first.rollout
     patrol = r.visits is not None
     if r.visits is not None and r.visits < MIN_VISITS:
-        return _reject(f"{r.visits} accepting visits in {PATROL_STEPS} steps", task)
+        return _reject(f"{r.visits} accepting visits in {task['episode']['max_steps']} steps", task)
     if not patrol and r.steps < MIN_STEPS:
         return _reject(f"trivial: the route takes {r.steps} steps", task)
-    if not patrol:
+    # an episode that ends at its goal gets twice the route's steps; one that runs to the
+    # time limit (an LDBA task; a reward machine that keeps going) keeps its length
+    if not patrol and r.steps < task["episode"]["max_steps"]:
         task["episode"]["max_steps"] = int(50 * math.ceil(2 * r.steps / 50))
     text = dump(task)
     spec = load_task(yaml.safe_load(text))

@@ -4,9 +4,12 @@ An LDBA's epsilon-move is a guess about the future (`F G a`: "a holds from now o
 planner (`fspo.arena.plan.TaskPlanner`) drives the robot; this class decides its guesses, by two
 rules:
 
-- **On entry** (`at_entry`): in a state, the nearest epsilon-successor that is at least as close
-  to an accepting visit as the state's own moves and survives the labels that hold now (`F G a`
-  inside a: jump to `G a`). On a tie, the first.
+- **On entry** (`at_entry`): in a state, the nearest epsilon-successor that is closer to an
+  accepting visit (in moves) than the state's own moves and survives the labels that hold now
+  (`F G a` inside a: jump to `G a`; of several equally near, the first). Where a guess is only
+  as near as the state's own moves, the route decides: it prices the way, and the rule counts
+  moves alone (`G((a & !b & F b) -> (!c U b)) & G F a`: taken at the start, the guess made
+  every visit a trip through b, where staying in a with the other guess visits every step).
 - **Where the route takes one** (`due`): the product search may route through an epsilon-move
   that the first rule skips (`G F(F a xor X a)`'s guess, on the step that leaves a, that a
   ends now). The wrapper takes the move with the step's motion and steps the successor on the
@@ -55,7 +58,7 @@ class Guesses:
         best: tuple[int, int] | None = None
         for e in self.successors.get(q, []):
             here = p.stages[e]
-            if here is not None and (own is None or here <= own) and p.moves[e].get(labels) \
+            if here is not None and (own is None or here < own) and p.moves[e].get(labels) \
                     is not None and (best is None or here < best[0]):
                 best = (here, e)
         return None if best is None else best[1]

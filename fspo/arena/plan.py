@@ -441,13 +441,15 @@ class TaskPlanner:
     progress along it; `routes` keeps every route planned.
 
     Over an LDBA it also chooses the epsilon-moves (the action's last entry), by the two
-    rules of `fspo.arena.guesses.Guesses`: on a state's entry, where the guess is as close to
-    a visit as staying (`F G a`: jump to `G a` once inside a), and else where its route takes
+    rules of `fspo.arena.guesses.Guesses`: on a state's entry, where the guess is closer to
+    a visit than staying (`F G a`: jump to `G a` once inside a), and else where its route takes
     one (`G F(F a xor X a)`: on the step that leaves a). Where the
     current labels keep an accepting state accepting (`G F a` inside a), it goes on from the
     entry to the cheapest place to stay in the regions there (`hold_way`) and stops; where
-    nothing is left to do (a reward machine's accepted state, keeping going), it stops on the
-    spot; so the visits go on or the safety part is not put at risk.
+    nothing is left to do (a reward machine's accepted state, keeping going; a safety formula
+    from the start), it goes to the cheapest place to stay where the regions read as they do
+    there (`_stay_way`) and stops; so the visits go on or the safety part is not put at risk,
+    and a robot that starts in an obstacle's halo does not stand in it to the time limit.
     """
 
     HOLD = 0.1  # m: within this of the route's end, a robot with nothing to gain stops
@@ -536,9 +538,10 @@ class TaskPlanner:
         self._best, self._since = math.inf, 0
         if self.guesses is not None:
             self.guesses.expect(None)
-        if not self.progress.targets[q]:
-            self.ctl.set_path([])
-            self.target = None
+        if not self.progress.targets[q]:  # nothing to do: to the cheapest place to stay
+            way = self._stay_way(q, pose)
+            self.ctl.set_path(way)
+            self.target = way[-1] if way else None
             return
         route = plan_route(self.terrain, self.moves, q, pose, self.price)
         if route is None:  # a passage the grid's cell centres miss: on a grid twice as fine
@@ -563,6 +566,19 @@ class TaskPlanner:
             path.extend(self._on_from(state, path[-1]))
         self.ctl.set_path(path)
         self.target = path[-1] if path else None
+
+    def _stay_way(self, q: int, pose: Sequence[float]) -> list[tuple[float, float]]:
+        """Where a robot with nothing left to do in q stays (a reward machine's accepted state
+        when the episode keeps going, a safety formula from the start), and the way there:
+        `hold_way` over the cells whose regions read as they do here, where q's moves keep it
+        in q; so it leaves an obstacle's halo rather than stand in it to the time limit.
+        Empty: stay on the spot (no cheaper place, or the labels here do not keep q)."""
+        terrain = self.terrain
+        at = terrain.cell_of(pose[0], pose[1])
+        names = terrain.labels(terrain.combos[terrain.combo[at]][1]) & self.atoms
+        if self.progress.moves[q].get(names) != q:
+            return []
+        return [terrain.centre(c) for c in hold_way(terrain, at, names, self.atoms, self.price)]
 
     def _fine(self) -> tuple[Terrain, Moves]:
         """The terrain and moves at half the resolution, built when first needed."""
