@@ -4,7 +4,9 @@ every LTL formula trains, measured on formulas and arenas no default was tuned o
 
     .venv/bin/python bench/patterns.py generate                 # (re)write bench/suite-patterns/
     .venv/bin/python bench/patterns.py generate --only dac-25   # some patterns (names contain)
-    .venv/bin/python bench/suite.py run --suite bench/suite-patterns --split all --vector sync
+    .venv/bin/python bench/suite.py run --suite bench/suite-patterns --split all --vector sync \
+        --shuffle 0 --shard 0/2 --out runs/pat/s0      # and 1/2 to runs/pat/s1, at once
+    .venv/bin/python bench/patterns.py table runs/pat/s0 runs/pat/s1
 
 Pattern i (of its file) gets the arena of a four-region sequence task drawn from seed
 `--seed + i` (`fspo.arena.generate`: regions a, b, c, d in the draw's order); its atoms
@@ -45,6 +47,7 @@ from fspo.arena.spec import load_task
 ROOT = Path(__file__).resolve().parents[1]
 DATA = ROOT / "tests" / "data"
 OUT = ROOT / "bench" / "suite-patterns"
+WINDOW = 2000  # the final window of bench/suite.py (the paper's last 2000 episodes)
 FILES = {"dac": DATA / "dac_patterns.ltl", "beem": DATA / "p_patterns.ltl"}
 SEED = 9000  # a seed range no suite, draw or default was tuned on
 REGIONS = "abcd"
@@ -122,6 +125,67 @@ def generate(out: Path, seed: int, steps: int, only: list[str]) -> int:
     return 0
 
 
+def window_figures(run: Path, window: int = WINDOW) -> dict:
+    """From a run directory's `episodes.csv` (the main phase): the violations (reward machine:
+    its violation state; LDBA: its rejecting sink) over all episodes, and the mean accepting
+    visits per episode over the final window (None where the column is empty: a reward machine
+    task, or a run that wrote no episode)."""
+    from suite import read_rows
+
+    rows = read_rows(run / "episodes.csv")
+    last = [float(r["accepting_visits"]) for r in rows[-window:]
+            if r.get("accepting_visits") not in (None, "")]
+    return {"episodes": len(rows),
+            "violations": sum(int(float(r["violation"])) for r in rows),
+            "visits": sum(last) / len(last) if last else None}
+
+
+def table(dirs: list[Path], suite: Path = OUT) -> str:
+    """The patterns' table (Markdown) from the output folders of bench/suite.py run: per task
+    the planner's figures (manifest), the final window's satisfied and safe shares and mean
+    cost (suite.json), its accepting visits per episode against the planner's (episodes.csv),
+    the violations over the phase, the deterministic evaluation, and the wall time."""
+    import json
+
+    manifest = {Path(m["file"]).stem: m for m in
+                yaml.safe_load((suite / "manifest.yaml").read_text("utf-8"))}
+    rows = [r for d in dirs for r in json.loads((d / "suite.json").read_text("utf-8"))]
+    rows.sort(key=lambda r: r["task"])
+    pct = lambda v: "-" if v is None else f"{100 * v:.0f}"  # noqa: E731
+    lines = ["| task | formula | automaton | planner: visits, cost (limit) | final window: "
+             "satisfied / safe % | visits per episode (% of the planner's) | final mean cost "
+             "| violations (episodes) | eval: satisfied / safe % | wall |", "|---" * 10 + "|"]
+    met_window = met_eval = held = 0
+    for r in rows:
+        m = manifest[r["task"]]
+        runs = [p for d in dirs for p in d.glob(f"{r['task']}-*") if p.is_dir()]
+        if len(runs) != 1:
+            raise SystemExit(f"{r['task']}: {len(runs)} run directories under "
+                             f"{', '.join(map(str, dirs))}; keep one")
+        f = window_figures(runs[0])
+        pv = m["planner_visits"]
+        visits = ("-" if f["visits"] is None else f"{f['visits']:.1f}"
+                  + (f" ({100 * f['visits'] / pv:.0f} %)" if pv else ""))
+        plan = f"{'-' if pv is None else pv}, {m['planner_cost']:g} ({m['limit']:g})"
+        kept = r["final_cost"] is not None and r["final_cost"] <= m["limit"]
+        met_window += (r["final_completion"] or 0) >= 0.95 and (r["final_safety"] or 0) >= 0.95
+        met_eval += (r["eval_completion"] or 0) >= 0.95 and (r["eval_safety"] or 0) >= 0.95
+        held += kept
+        cost = "-" if r["final_cost"] is None else f"{r['final_cost']:.0f}" + (
+            "" if kept else " (over)")
+        formula = m["formula"].replace("|", "\\|")
+        lines.append(
+            f"| {r['task']} | `{formula}` | {m['automaton'].replace('reward machine', 'RM')} "
+            f"| {plan} | {pct(r['final_completion'])} / {pct(r['final_safety'])} | {visits} "
+            f"| {cost} | {f['violations']} ({f['episodes']}) | {pct(r['eval_completion'])} / "
+            f"{pct(r['eval_safety'])} | {r['wall_s'] / 60:.1f} min |")
+    n = len(rows)
+    lines += ["", f"{n} tasks: {met_window} satisfied and safe in >= 95 % of the final "
+              f"window's episodes, {met_eval} in >= 95 % of the evaluation's; the final "
+              f"window's mean cost under the limit in {held}."]
+    return "\n".join(lines) + "\n"
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     sub = ap.add_subparsers(dest="command", required=True)
@@ -132,7 +196,13 @@ def main(argv: list[str] | None = None) -> int:
     gen.add_argument("--steps", type=int, default=400, help="episode.max_steps (default 400)")
     gen.add_argument("--only", nargs="*", default=[], help="only patterns whose name (dac-07, "
                      "beem-12) contains one of these")
+    tb = sub.add_parser("table", help="the table of bench/suite.py run's output folders")
+    tb.add_argument("dirs", type=Path, nargs="+", help="run --out folders (their suite.json)")
+    tb.add_argument("--suite", type=Path, default=OUT, help="the tasks' folder (manifest)")
     args = ap.parse_args(argv)
+    if args.command == "table":
+        print(table(args.dirs, args.suite), end="")
+        return 0
     return generate(args.out, args.seed, args.steps, args.only)
 
 

@@ -3,7 +3,9 @@ a..d), the two variants of each, and bench/suite-patterns/ as the script writes 
 
 from __future__ import annotations
 
+import json
 import math
+import re
 from pathlib import Path
 
 import pytest
@@ -72,3 +74,54 @@ def test_a_shipped_task_is_what_the_script_writes(tmp_path: Path, name: str) -> 
     assert patterns.main(["generate", "--only", name[:-2], "--out", str(tmp_path)]) == 0
     assert (tmp_path / f"{name}.yaml").read_text("utf-8") == (
         SHIPPED / f"{name}.yaml").read_text("utf-8")
+
+
+def _episodes(path: Path, rows: list[tuple[int, int, int, str]]) -> None:
+    """episodes.csv with the columns the table reads: success, safe, violation, visits."""
+    path.mkdir(parents=True)
+    lines = ["episode,success,safe,violation,accepting_visits"]
+    lines += [f"{i},{s},{f},{v},{a}" for i, (s, f, v, a) in enumerate(rows)]
+    (path / "episodes.csv").write_text("\n".join(lines) + "\n")
+
+
+def test_the_table_reads_hand_made_run_directories(tmp_path: Path) -> None:
+    patterns = load("patterns")
+    suite = tmp_path / "suite"
+    suite.mkdir()
+    common = {"split": "dac", "limit": 50.0, "max_steps": 400}
+    (suite / "manifest.yaml").write_text(yaml.safe_dump([
+        {"file": "dac-90-r.yaml", "formula": "(F a | F b) & G F a", "class": "beyond",
+         "automaton": "LDBA, 3 states", "planner_visits": 8, "planner_cost": 12.5, **common},
+        {"file": "dac-91-w.yaml", "formula": "G !a", "class": "safety",
+         "automaton": "reward machine, 2 states", "planner_visits": None, "planner_cost": 3.0,
+         **common}]))
+    row = {"wall_s": 90.0, "timed_out": False, "eval_completion": 1.0, "eval_safety": 0.96}
+    (tmp_path / "s0").mkdir()
+    (tmp_path / "s1").mkdir()
+    (tmp_path / "s0" / "suite.json").write_text(json.dumps([
+        {"task": "dac-90-r", "final_completion": 0.97, "final_safety": 0.99, "final_cost": 60.0,
+         **row}]))
+    (tmp_path / "s1" / "suite.json").write_text(json.dumps([
+        {"task": "dac-91-w", "final_completion": 0.5, "final_safety": 1.0, "final_cost": 2.0,
+         **row}]))
+    # 2004 episodes: the window is the last 2000, so the first four (visits 100) are outside
+    _episodes(tmp_path / "s0" / "dac-90-r-20261225-000000",
+              [(1, 1, 0, "100")] * 4 + [(1, 1, 1, "6")] * 1000 + [(1, 1, 0, "4")] * 1000)
+    _episodes(tmp_path / "s1" / "dac-91-w-20261225-000000", [(0, 1, 0, "")] * 3)
+    text = patterns.table([tmp_path / "s0", tmp_path / "s1"], suite)
+    ldba, rm = (line for line in text.splitlines() if line.startswith("| dac-9"))
+    # the formula's `|` is escaped for Markdown: the cells split at the others only
+    cells = [c.strip() for c in re.split(r"(?<!\\)\|", ldba.strip("|"))]
+    assert cells[1] == "`(F a \\| F b) & G F a`"
+    assert cells[3] == "8, 12.5 (50)"
+    assert cells[4] == "97 / 99"
+    assert cells[5] == "5.0 (62 %)"  # (6 + 4) / 2 over the window; 5 / 8 of the planner's
+    assert cells[6] == "60 (over)"  # the final mean cost 60 > the limit 50
+    assert cells[7] == "1000 (2004)"
+    assert cells[8:] == ["100 / 96", "1.5 min"]
+    rm_cells = [c.strip() for c in re.split(r"(?<!\\)\|", rm.strip("|"))]
+    assert rm_cells[2:8] == ["RM, 2 states", "-, 3 (50)", "50 / 100", "-", "2", "0 (3)"]
+    # dac-90-r meets both >= 95 % bars, dac-91-w neither; the limit held on dac-91-w only
+    assert text.rstrip().endswith("2 tasks: 1 satisfied and safe in >= 95 % of the final "
+                                  "window's episodes, 2 in >= 95 % of the evaluation's; the "
+                                  "final window's mean cost under the limit in 1.")
