@@ -186,6 +186,51 @@ def table(dirs: list[Path], suite: Path = OUT) -> str:
     return "\n".join(lines) + "\n"
 
 
+def plot(dirs: list[Path], out: Path, suite: Path = OUT) -> None:
+    """One column a task (sorted as the table): the final window's satisfied share as a bar
+    (green where it and the safe share are >= 95 %), its safe share as a dot, and for LDBA
+    tasks its accepting visits per episode against the planner's (a cross, capped at 150 %)."""
+    import json
+
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    manifest = {Path(m["file"]).stem: m for m in
+                yaml.safe_load((suite / "manifest.yaml").read_text("utf-8"))}
+    rows = sorted((r for d in dirs for r in json.loads((d / "suite.json").read_text("utf-8"))),
+                  key=lambda r: r["task"])
+    x = list(range(len(rows)))
+    sat = [100 * (r["final_completion"] or 0) for r in rows]
+    safe = [100 * (r["final_safety"] or 0) for r in rows]
+    ratio = []
+    for i, r in enumerate(rows):
+        pv = manifest[r["task"]]["planner_visits"]
+        (run,) = [p for d in dirs for p in d.glob(f"{r['task']}-*") if p.is_dir()]
+        v = window_figures(run)["visits"]
+        if pv and v is not None:
+            ratio.append((i, min(150.0, 100 * v / pv)))
+    fig, ax = plt.subplots(figsize=(max(6.0, 0.22 * len(rows) + 4.0), 3.8))
+    ax.bar(x, sat, color=["tab:green" if a >= 95 and b >= 95 else "tab:red"
+                          for a, b in zip(sat, safe, strict=True)],
+           label="satisfied (green: satisfied and safe >= 95 %)")
+    ax.plot(x, safe, "k.", label="safe")
+    if ratio:
+        ax.plot(*zip(*ratio, strict=True), "bx", ms=4,
+                label="LDBA: visits / the planner's (cap 150 %)")
+    ax.axhline(95, color="k", ls="--", lw=0.8)
+    ax.set_xticks(x, [r["task"] for r in rows], rotation=90, fontsize=6)
+    ax.set_ylim(0, 155)
+    ax.set_ylabel("% (final window of training)")
+    met = sum(a >= 95 and b >= 95 for a, b in zip(sat, safe, strict=True))
+    ax.set_title(f"specification patterns: {met} of {len(rows)} tasks satisfied and safe in "
+                 ">= 95 % of the final window", fontsize=9)
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.005, 1.0))
+    fig.tight_layout()
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     sub = ap.add_subparsers(dest="command", required=True)
@@ -199,9 +244,12 @@ def main(argv: list[str] | None = None) -> int:
     tb = sub.add_parser("table", help="the table of bench/suite.py run's output folders")
     tb.add_argument("dirs", type=Path, nargs="+", help="run --out folders (their suite.json)")
     tb.add_argument("--suite", type=Path, default=OUT, help="the tasks' folder (manifest)")
+    tb.add_argument("--png", type=Path, help="also draw the tasks' final windows here")
     args = ap.parse_args(argv)
     if args.command == "table":
         print(table(args.dirs, args.suite), end="")
+        if args.png:
+            plot(args.dirs, args.png, args.suite)
         return 0
     return generate(args.out, args.seed, args.steps, args.only)
 
