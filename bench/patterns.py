@@ -164,7 +164,7 @@ def table(dirs: list[Path], suite: Path = OUT) -> str:
                              f"{', '.join(map(str, dirs))}; keep one")
         f = window_figures(runs[0])
         pv = m["planner_visits"]
-        visits = ("-" if f["visits"] is None else f"{f['visits']:.1f}"
+        visits = ("-" if f["visits"] is None or pv is None else f"{f['visits']:.1f}"
                   + (f" ({100 * f['visits'] / pv:.0f} %)" if pv else ""))
         plan = f"{'-' if pv is None else pv}, {m['planner_cost']:g} ({m['limit']:g})"
         kept = r["final_cost"] is not None and r["final_cost"] <= m["limit"]

@@ -107,7 +107,8 @@ def test_the_table_reads_hand_made_run_directories(tmp_path: Path) -> None:
     # 2004 episodes: the window is the last 2000, so the first four (visits 100) are outside
     _episodes(tmp_path / "s0" / "dac-90-r-20261225-000000",
               [(1, 1, 0, "100")] * 4 + [(1, 1, 1, "6")] * 1000 + [(1, 1, 0, "4")] * 1000)
-    _episodes(tmp_path / "s1" / "dac-91-w-20261225-000000", [(0, 1, 0, "")] * 3)
+    # a reward machine writes 0 visits: no planner visits to compare with, so "-"
+    _episodes(tmp_path / "s1" / "dac-91-w-20261225-000000", [(0, 1, 0, "0")] * 3)
     text = patterns.table([tmp_path / "s0", tmp_path / "s1"], suite)
     ldba, rm = (line for line in text.splitlines() if line.startswith("| dac-9"))
     # the formula's `|` is escaped for Markdown: the cells split at the others only
