@@ -155,7 +155,7 @@ def table(dirs: list[Path], suite: Path = OUT) -> str:
     lines = ["| task | formula | automaton | planner: visits, cost (limit) | final window: "
              "satisfied / safe % | visits per episode (% of the planner's) | final mean cost "
              "| violations (episodes) | eval: satisfied / safe % | wall |", "|---" * 10 + "|"]
-    met_window = met_eval = held = 0
+    met_window = met_eval = held = ldba = kept_visits = 0
     for r in rows:
         m = manifest[r["task"]]
         runs = [p for d in dirs for p in d.glob(f"{r['task']}-*") if p.is_dir()]
@@ -166,6 +166,9 @@ def table(dirs: list[Path], suite: Path = OUT) -> str:
         pv = m["planner_visits"]
         visits = ("-" if f["visits"] is None or pv is None else f"{f['visits']:.1f}"
                   + (f" ({100 * f['visits'] / pv:.0f} %)" if pv else ""))
+        if pv:  # an LDBA task: issue 9's bar for patrol, >= 80 % of the planner's visits
+            ldba += 1
+            kept_visits += f["visits"] is not None and f["visits"] >= 0.8 * pv
         plan = f"{'-' if pv is None else pv}, {m['planner_cost']:g} ({m['limit']:g})"
         kept = r["final_cost"] is not None and r["final_cost"] <= m["limit"]
         met_window += (r["final_completion"] or 0) >= 0.95 and (r["final_safety"] or 0) >= 0.95
@@ -182,7 +185,8 @@ def table(dirs: list[Path], suite: Path = OUT) -> str:
     n = len(rows)
     lines += ["", f"{n} tasks: {met_window} satisfied and safe in >= 95 % of the final "
               f"window's episodes, {met_eval} in >= 95 % of the evaluation's; the final "
-              f"window's mean cost under the limit in {held}."]
+              f"window's mean cost under the limit in {held}; {kept_visits} of the {ldba} "
+              "LDBA tasks with >= 80 % of the planner's accepting visits per episode."]
     return "\n".join(lines) + "\n"
 
 

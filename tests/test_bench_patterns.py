@@ -125,7 +125,9 @@ def test_the_table_reads_hand_made_run_directories(tmp_path: Path) -> None:
     # dac-90-r meets both >= 95 % bars, dac-91-w neither; the limit held on dac-91-w only
     assert text.rstrip().endswith("2 tasks: 1 satisfied and safe in >= 95 % of the final "
                                   "window's episodes, 2 in >= 95 % of the evaluation's; the "
-                                  "final window's mean cost under the limit in 1.")
+                                  "final window's mean cost under the limit in 1; 0 of the 1 LDBA "
+                                  "tasks with >= 80 % of the planner's accepting visits per "
+                                  "episode.")
     # and the figure of the same rows: a PNG (its bars are the table's shares)
     patterns.plot([tmp_path / "s0", tmp_path / "s1"], tmp_path / "p.png", suite)
     assert (tmp_path / "p.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
