@@ -199,6 +199,10 @@ class TrainConfig(BaseModel):
         (64, 64), description="hidden layer widths of the networks")
     state_dependent_std: bool = Field(False, description="policy std from the state")
     init_log_std: float = Field(-0.5, description="initial log std of the policy")
+    epsilon_move_rate: float | None = Field(
+        None, gt=0, lt=1, description="LDBA tasks with epsilon-moves: the probability of a move "
+        "per step under a fresh policy (its epsilon entry's initial mean; fspo.networks."
+        "GaussianActor.start_positive_rate); null: mean 0, a move on half the steps")
     # Step 1, reward improvement: "clip" = eq. 7, "kl" = eq. 6.
     reward_step: Literal["clip", "kl"] = Field(
         "clip", description="step 1: 'clip' (eq. 7) or 'kl' (eq. 6)")

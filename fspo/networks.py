@@ -66,6 +66,20 @@ class GaussianActor(nn.Module):
         else:
             self.log_std.add_(shift)
 
+    @torch.no_grad()
+    def start_positive_rate(self, dim: int, rate: float, init_log_std: float) -> float:
+        """Set action entry `dim`'s mean output bias so that, at the initial std
+        exp(init_log_std), the entry is > 0 with probability `rate`: P(mean + std z > 0) =
+        Phi(mean / std), so mean = std * Phi^-1(rate). The mean set (the last layer's weights
+        are small, so every state starts near it)."""
+        from statistics import NormalDist
+
+        last = self.mean_net[-1]
+        assert isinstance(last, nn.Linear)
+        value = math.exp(init_log_std) * NormalDist().inv_cdf(rate)
+        last.bias[dim] = value
+        return value
+
     def forward(self, obs: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         """(mean, log_std), both shaped (batch, act_dim)."""
         mean = self.mean_net(obs)

@@ -74,12 +74,34 @@ class Trainer:
             self.envs.close()
             raise
         self.agent = make_agent(cfg, self.obs_dim, self.act_dim, baseline, init_policy)
+        if cfg.epsilon_move_rate is not None and init_policy is None:
+            self._epsilon_prior(cfg.epsilon_move_rate)
         self.collector = Collector(self.envs, cfg.gamma)
         self.stats = EpisodeStats(cfg.final_window)
         self.budget = Budget(cfg, getattr(self.agent, "h_c", cfg.h_c))
         self.global_step = 0
         self.update_idx = 0
         self.elapsed = 0.0
+
+    def _epsilon_prior(self, rate: float) -> None:
+        """A fresh policy over an LDBA product with epsilon-moves takes a move (the action's
+        last entry > 0) with probability `rate` per step, not half the steps: a guess taken
+        early can doom an episode long before its end (under `G((a & !b & F b) -> (c U b))
+        & G F a` a guess at the start makes every later entry into a a violation), so at a
+        move on half the steps no episode ever reaches the place where the guess pays."""
+        from fspo.networks import GaussianActor
+
+        try:
+            has_epsilon = bool(self.envs.get_attr("has_epsilon")[0])
+        except AttributeError:  # not an LDBA product: no epsilon entry
+            has_epsilon = False
+        actor = getattr(self.agent.policy, "actor", None)
+        if not has_epsilon or not isinstance(actor, GaussianActor):
+            why = "not a Gaussian policy" if has_epsilon else "no epsilon entry in this task"
+            self.log(f"epsilon_move_rate: {why}: ignored")
+            return
+        mean = actor.start_positive_rate(self.act_dim - 1, rate, self.cfg.init_log_std)
+        self.log(f"epsilon_move_rate {rate:g}: the epsilon entry's mean starts at {mean:.3f}")
 
     def _check_spaces(self, baseline: Policy | None, init: Policy | None) -> tuple[int, int]:
         cfg = self.cfg

@@ -1,0 +1,62 @@
+"""epsilon_move_rate: a fresh policy over an LDBA product with epsilon-moves takes a move on
+the given share of its steps (the action's last entry > 0), not on half of them."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+
+from fspo.config import TrainConfig
+from fspo.networks import GaussianActor
+from fspo.trainer import Trainer
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def test_the_entry_is_positive_at_the_asked_rate() -> None:
+    torch.manual_seed(0)
+    actor = GaussianActor(6, 3, (16, 16), False, -0.5)
+    mean = actor.start_positive_rate(2, 0.01, -0.5)
+    # Phi^-1(0.01) = -2.3263 (a normal table), times the std e^-0.5 = 0.6065
+    assert mean == pytest.approx(-2.3263 * 0.60653, abs=1e-3)
+    obs = torch.randn(20000, 6)
+    m, log_std = actor(obs)
+    u = m + log_std.exp() * torch.randn_like(m)
+    assert float((u[:, 2] > 0).float().mean()) == pytest.approx(0.01, abs=0.004)
+    # the wheel entries keep their mean near 0: a move half the time would be 0.5 here
+    assert float((u[:, 0] > 0).float().mean()) == pytest.approx(0.5, abs=0.03)
+
+
+def _config(task: Path, **kw) -> TrainConfig:
+    return TrainConfig(task=str(task), num_envs=1, num_steps=64, num_minibatches=2,
+                       total_steps=128, hidden=(16, 16), vector="sync", seed=0, algo="ppo",
+                       **kw)
+
+
+def test_the_trainer_sets_it_only_where_the_task_has_epsilon_moves(tmp_path: Path) -> None:
+    # F G a & G !h: one epsilon-move
+    eps_task = ROOT / "bench" / "suite-eps" / "holdout-17-reach_avoid-fga.yaml"
+    lines: list[str] = []
+    tr = Trainer(_config(eps_task, epsilon_move_rate=0.05), tmp_path / "a", log=lines.append)
+    bias = tr.policy.actor.mean_net[-1].bias.detach()
+    assert tr.act_dim == 3
+    assert float(bias[2]) == pytest.approx(math.exp(-0.5) * -1.6449, abs=1e-3)
+    assert float(bias[0]) == float(bias[1]) == 0.0
+    assert any("epsilon entry's mean starts at -0.998" in ln for ln in lines)
+    tr.envs.close()
+    # without the option the same task starts at mean 0, a move on half the steps
+    tr = Trainer(_config(eps_task), tmp_path / "b", log=lambda s: None)
+    assert np.allclose(tr.policy.actor.mean_net[-1].bias.detach().numpy(), 0.0)
+    tr.envs.close()
+    # patrol's LDBA has no epsilon-moves: no entry to set, and the log says so
+    lines = []
+    tr = Trainer(_config(ROOT / "tasks" / "patrol.yaml", epsilon_move_rate=0.05),
+                 tmp_path / "c", log=lines.append)
+    assert tr.act_dim == 2
+    assert np.allclose(tr.policy.actor.mean_net[-1].bias.detach().numpy(), 0.0)
+    assert any("no epsilon entry in this task: ignored" in ln for ln in lines)
+    tr.envs.close()
