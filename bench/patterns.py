@@ -140,29 +140,38 @@ def window_figures(run: Path, window: int = WINDOW) -> dict:
             "visits": sum(last) / len(last) if last else None}
 
 
+def trained(dirs: list[Path], suite: Path = OUT) -> list[tuple[dict, dict, dict]]:
+    """The tasks that bench/suite.py run trained into `dirs`, by name: per task its row of
+    suite.json, its manifest entry and its run directory's `window_figures`."""
+    import json
+
+    from suite import _manifest
+
+    manifest = _manifest(suite)
+    rows = sorted((r for d in dirs for r in json.loads((d / "suite.json").read_text("utf-8"))),
+                  key=lambda r: r["task"])
+    out = []
+    for r in rows:
+        runs = [p for d in dirs for p in d.glob(f"{r['task']}-*") if p.is_dir()]
+        if len(runs) != 1:
+            raise SystemExit(f"{r['task']}: {len(runs)} run directories under "
+                             f"{', '.join(map(str, dirs))}; keep one")
+        out.append((r, manifest[r["task"]], window_figures(runs[0])))
+    return out
+
+
 def table(dirs: list[Path], suite: Path = OUT) -> str:
     """The patterns' table (Markdown) from the output folders of bench/suite.py run: per task
     the planner's figures (manifest), the final window's satisfied and safe shares and mean
     cost (suite.json), its accepting visits per episode against the planner's (episodes.csv),
     the violations over the phase, the deterministic evaluation, and the wall time."""
-    import json
-
-    manifest = {Path(m["file"]).stem: m for m in
-                yaml.safe_load((suite / "manifest.yaml").read_text("utf-8"))}
-    rows = [r for d in dirs for r in json.loads((d / "suite.json").read_text("utf-8"))]
-    rows.sort(key=lambda r: r["task"])
+    tasks = trained(dirs, suite)
     pct = lambda v: "-" if v is None else f"{100 * v:.0f}"  # noqa: E731
     lines = ["| task | formula | automaton | planner: visits, cost (limit) | final window: "
              "satisfied / safe % | visits per episode (% of the planner's) | final mean cost "
              "| violations (episodes) | eval: satisfied / safe % | wall |", "|---" * 10 + "|"]
     met_window = met_eval = held = ldba = kept_visits = 0
-    for r in rows:
-        m = manifest[r["task"]]
-        runs = [p for d in dirs for p in d.glob(f"{r['task']}-*") if p.is_dir()]
-        if len(runs) != 1:
-            raise SystemExit(f"{r['task']}: {len(runs)} run directories under "
-                             f"{', '.join(map(str, dirs))}; keep one")
-        f = window_figures(runs[0])
+    for r, m, f in tasks:
         pv = m["planner_visits"]
         visits = ("-" if f["visits"] is None or pv is None else f"{f['visits']:.1f}"
                   + (f" ({100 * f['visits'] / pv:.0f} %)" if pv else ""))
@@ -182,7 +191,7 @@ def table(dirs: list[Path], suite: Path = OUT) -> str:
             f"| {plan} | {pct(r['final_completion'])} / {pct(r['final_safety'])} | {visits} "
             f"| {cost} | {f['violations']} ({f['episodes']}) | {pct(r['eval_completion'])} / "
             f"{pct(r['eval_safety'])} | {r['wall_s'] / 60:.1f} min |")
-    n = len(rows)
+    n = len(tasks)
     lines += ["", f"{n} tasks: {met_window} satisfied and safe in >= 95 % of the final "
               f"window's episodes, {met_eval} in >= 95 % of the evaluation's; the final "
               f"window's mean cost under the limit in {held}; {kept_visits} of the {ldba} "
@@ -194,26 +203,18 @@ def plot(dirs: list[Path], out: Path, suite: Path = OUT) -> None:
     """One column a task (sorted as the table): the final window's satisfied share as a bar
     (green where it and the safe share are >= 95 %), its safe share as a dot, and for LDBA
     tasks its accepting visits per episode against the planner's (a cross, capped at 150 %)."""
-    import json
-
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    manifest = {Path(m["file"]).stem: m for m in
-                yaml.safe_load((suite / "manifest.yaml").read_text("utf-8"))}
-    rows = sorted((r for d in dirs for r in json.loads((d / "suite.json").read_text("utf-8"))),
-                  key=lambda r: r["task"])
+    tasks = trained(dirs, suite)
+    rows = [r for r, _, _ in tasks]
     x = list(range(len(rows)))
     sat = [100 * (r["final_completion"] or 0) for r in rows]
     safe = [100 * (r["final_safety"] or 0) for r in rows]
-    ratio = []
-    for i, r in enumerate(rows):
-        pv = manifest[r["task"]]["planner_visits"]
-        (run,) = [p for d in dirs for p in d.glob(f"{r['task']}-*") if p.is_dir()]
-        v = window_figures(run)["visits"]
-        if pv and v is not None:
-            ratio.append((i, min(150.0, 100 * v / pv)))
+    ratio = [(i, min(150.0, 100 * f["visits"] / m["planner_visits"]))
+             for i, (_, m, f) in enumerate(tasks)
+             if m["planner_visits"] and f["visits"] is not None]
     fig, ax = plt.subplots(figsize=(max(6.0, 0.22 * len(rows) + 4.0), 3.8))
     ax.bar(x, sat, color=["tab:green" if a >= 95 and b >= 95 else "tab:red"
                           for a, b in zip(sat, safe, strict=True)],

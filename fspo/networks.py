@@ -67,16 +67,23 @@ class GaussianActor(nn.Module):
             self.log_std.add_(shift)
 
     @torch.no_grad()
-    def start_positive_rate(self, dim: int, rate: float, init_log_std: float) -> float:
-        """Set action entry `dim`'s mean output bias so that, at the initial std
-        exp(init_log_std), the entry is > 0 with probability `rate`: P(mean + std z > 0) =
-        Phi(mean / std), so mean = std * Phi^-1(rate). The mean set (the last layer's weights
-        are small, so every state starts near it)."""
+    def start_positive_rate(self, dim: int, rate: float) -> float:
+        """Set action entry `dim`'s mean output bias so that, at the entry's std now (the
+        free vector's, or the std head's bias: its weights are small), the entry is > 0 with
+        probability `rate`: P(mean + std z > 0) = Phi(mean / std), so mean = std *
+        Phi^-1(rate). The mean set (the last layer's weights are small, so every state starts
+        near it)."""
         from statistics import NormalDist
 
+        if self.state_dependent_std:
+            head = self.log_std_net[-1]
+            assert isinstance(head, nn.Linear)
+            log_std = float(head.bias[dim])
+        else:
+            log_std = float(self.log_std[dim])
         last = self.mean_net[-1]
         assert isinstance(last, nn.Linear)
-        value = math.exp(init_log_std) * NormalDist().inv_cdf(rate)
+        value = math.exp(log_std) * NormalDist().inv_cdf(rate)
         last.bias[dim] = value
         return value
 

@@ -100,7 +100,7 @@ class Trainer:
             why = "not a Gaussian policy" if has_epsilon else "no epsilon entry in this task"
             self.log(f"epsilon_move_rate: {why}: ignored")
             return
-        mean = actor.start_positive_rate(self.act_dim - 1, rate, self.cfg.init_log_std)
+        mean = actor.start_positive_rate(self.act_dim - 1, rate)
         self.log(f"epsilon_move_rate {rate:g}: the epsilon entry's mean starts at {mean:.3f}")
 
     def _check_spaces(self, baseline: Policy | None, init: Policy | None) -> tuple[int, int]:

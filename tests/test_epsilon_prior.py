@@ -20,7 +20,7 @@ ROOT = Path(__file__).resolve().parents[1]
 def test_the_entry_is_positive_at_the_asked_rate() -> None:
     torch.manual_seed(0)
     actor = GaussianActor(6, 3, (16, 16), False, -0.5)
-    mean = actor.start_positive_rate(2, 0.01, -0.5)
+    mean = actor.start_positive_rate(2, 0.01)
     # Phi^-1(0.01) = -2.3263 (a normal table), times the std e^-0.5 = 0.6065
     assert mean == pytest.approx(-2.3263 * 0.60653, abs=1e-3)
     obs = torch.randn(20000, 6)
@@ -29,6 +29,10 @@ def test_the_entry_is_positive_at_the_asked_rate() -> None:
     assert float((u[:, 2] > 0).float().mean()) == pytest.approx(0.01, abs=0.004)
     # the wheel entries keep their mean near 0: a move half the time would be 0.5 here
     assert float((u[:, 0] > 0).float().mean()) == pytest.approx(0.5, abs=0.03)
+    # a std from the state: the rule reads the std head's bias, the same std here
+    torch.manual_seed(0)
+    heads = GaussianActor(6, 3, (16, 16), True, -0.5)
+    assert heads.start_positive_rate(2, 0.01) == pytest.approx(mean, abs=1e-6)
 
 
 def _config(task: Path, **kw) -> TrainConfig:
