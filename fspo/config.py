@@ -115,6 +115,9 @@ class TrainConfig(BaseModel):
                                      description="weight of the cost halo in geodesic steps")
     region_halo: bool = Field(_ARENA.region_halo, description="the halo also around the "
                               "regions the way to go keeps out of (G !h's hazard)")
+    dead_states_sink: bool = Field(
+        _ARENA.dead_states_sink, description="an LDBA task's states from which the arena "
+        "cannot reach an accepting cycle are the rejecting sink")
     # What the agent gets beyond the paper's agent (issue 14). "map": the guide observation and
     # the halo-weighted geodesic distance to go (map knowledge: a planner's way around the
     # obstacles, kept off them). "none": the paper's agent, which observes only its own sensors,
@@ -560,6 +563,7 @@ class TrainConfig(BaseModel):
                             guide=self.guide and mapped,
                             halo_weight=self.halo_weight if mapped else 0.0,
                             region_halo=self.region_halo and mapped,
+                            dead_states_sink=self.dead_states_sink,
                             time_aware=self.time_aware)
 
     @property

@@ -381,6 +381,24 @@ class LDBA:
             union[e.source] = before | e.guard
         return True
 
+    def without(self, states: Iterable[int]) -> LDBA:
+        """This LDBA with `states` cut off: every edge and epsilon-move into or out of them
+        dropped, so a letter-move into one is the rejecting sink (`step` gives None) and no
+        epsilon-move leads there. The states keep their indices and names (a product's one-hot
+        keeps its width); they are no longer reachable. For states from which no accepting
+        cycle can be reached over the letters that can occur (an arena whose regions never
+        overlap never reads `a & b`), the language over those letters is unchanged."""
+        cut = frozenset(states)
+        if self.initial in cut:
+            raise AutomatonError("the initial state cannot be cut off")
+        return LDBA(
+            atoms=self.atoms, states=self.states, initial=self.initial,
+            edges=tuple(e for e in self.edges if e.source not in cut and e.target not in cut),
+            epsilon=tuple((s, d) for s, d in self.epsilon if s not in cut and d not in cut),
+            accepting=self.accepting - cut, accepting_component=self.accepting_component,
+            formula=self.formula,
+        )
+
     def successors(self, q: int, letter: int) -> frozenset[int]:
         return frozenset(e.target for e in self.edges if e.source == q and e.admits(letter))
 

@@ -12,7 +12,10 @@ The stack, innermost first, each wrapper one job:
 so the observation is the arena's, then the automaton's one-hot, then the clock (with
 time_aware), then the 3 guide entries.
 The formula's class picks the automaton (`ltl2rm.classify.task_automaton`): its reward machine
-up to obligation, its LDBA beyond. Its options
+up to obligation, its LDBA beyond. An LDBA is cut to the arena first (`dead_states_sink`): its
+states from which no label set of the arena reaches an accepting cycle become the rejecting
+sink (`LDBA.without`), so the product offers no epsilon-move into one, ends the episode on a
+letter-move into one, and its shaping and the planner read the same cut automaton. Its options
 are `fspo.arena.options.ArenaOptions`, with the learner's defaults: `gym.make("fspo/Arena-v0",
 task=...)` is the env `fspo train` learns on unless the caller asks otherwise.
 """
@@ -30,7 +33,7 @@ from fspo.arena.distance_to_go import DistanceToGo, EuclideanToGo, GeodesicToGo,
 from fspo.arena.guide import GuideObservation
 from fspo.arena.ldba_wrapper import LDBAProductWrapper
 from fspo.arena.options import OPTION_NAMES, ArenaOptions
-from fspo.arena.progress import Progress
+from fspo.arena.progress import Progress, dead_states
 from fspo.arena.rm_wrapper import RewardMachineWrapper
 from fspo.arena.time_limit import TimeAware
 from fspo.arena.shaping import Potential, PotentialShaping, ldba_stages, rm_values, stages_left
@@ -89,6 +92,11 @@ def wrap_arena(env: Any, automaton: RewardMachine | LDBA, opts: ArenaOptions) ->
     task = env.task
     names = [r.name for r in task.regions]
     progress = progress_of(automaton, env.geometry, names)
+    if isinstance(automaton, LDBA) and opts.dead_states_sink:
+        dead = dead_states(progress)
+        if dead:  # the product, its shaping and the planner all read the cut automaton
+            automaton = automaton.without(dead)
+            progress = progress_of(automaton, env.geometry, names)
     areas = {r.name: r.area for r in task.regions}
     diag = float(np.hypot(task.arena.width, task.arena.height))
     geodesic: GeodesicToGo | None = None

@@ -52,6 +52,12 @@ class ArenaOptions:
     # the halo also around the regions a way keeps out of (`G !h`'s hazard): the way to go
     # keeps d_safe from them as from obstacles, instead of grazing them (issue 9)
     region_halo: bool = False
+    # an LDBA task's automaton cut to its arena: the states from which no label set that some
+    # point of the arena has leads to an accepting cycle (`G(a -> F(b & c))` after a, where b
+    # and c never overlap) become the rejecting sink: an epsilon-move into one is not offered,
+    # a letter-move into one ends the episode as a violation. false: such states are kept,
+    # and an episode in one runs to the time limit without a visit
+    dead_states_sink: bool = True
     time_aware: bool = False
 
     def __post_init__(self) -> None:

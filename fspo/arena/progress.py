@@ -67,6 +67,15 @@ def arena_label_sets(geometry: Any, atoms: Iterable[str]) -> tuple[LabelSet, ...
     return tuple(sorted(found, key=lambda s: (len(s), sorted(s))))
 
 
+def dead_states(progress: Progress) -> frozenset[int]:
+    """An LDBA's states (its rejecting sink, the last, apart) from which no accepting visit of
+    a recurrent state can be reached in this arena; none where the goal is not achievable at
+    all (the loader's error, not a cut)."""
+    if not progress.achievable:
+        return frozenset()
+    return frozenset(q for q, s in enumerate(progress.stages[:-1]) if s is None)
+
+
 def rm_progress(rm: RewardMachine, letters: Sequence[int], label_sets: Sequence[LabelSet],
                 names: Sequence[str]) -> Progress:
     """The reward machine's progress: its distances and progress edges over the arena's
