@@ -238,9 +238,10 @@ def test_compile_imports_no_heavy_module() -> None:
 
 @pytest.mark.skipif(not HAS_SPEC, reason="fspo.arena.spec (helper C) is not there yet")
 def test_compile_of_a_task_imports_neither_torch_nor_pybullet() -> None:
-    rc, mods = _loaded("--task", "tasks/case2.yaml")
-    assert rc == 0
-    assert not mods & {"torch", "pybullet"}, mods & {"torch", "pybullet"}
+    for task in ("tasks/case2.yaml", "tasks/patrol.yaml"):  # an LDBA task reads its arena too
+        rc, mods = _loaded("--task", task)
+        assert rc == 0
+        assert not mods & {"torch", "pybullet"}, (task, mods & {"torch", "pybullet"})
 
 
 @pytest.mark.skipif(not HAS_SPEC, reason="fspo.arena.spec (helper C) is not there yet")
@@ -259,6 +260,16 @@ def test_every_task_class_compiles_and_an_unachievable_task_is_refused(capsys, m
     safety.write_text(text.replace('"F(a & F(b & F c)) & G !h"', '"G !h"'))
     rc, out, err = _run(capsys, "--task", str(safety))
     assert rc == 0 and "keeps going once achieved" in err and "accepted" in out
+    # b and c never overlap in reach_avoid: after a, `F(b & c)` is left, which no run there meets
+    dead = tmp_path / "dead.yaml"
+    dead.write_text(text.replace('"F(a & F(b & F c)) & G !h"', '"G(a -> F(b & c))"'))
+    rc, out, err = _run(capsys, "--task", str(dead))
+    assert rc == 0 and "LDBA (limit-deterministic Buchi)" in out
+    after_a = next(line.split()[0] for line in out.splitlines()  # the state named F(b & c) & ..
+                   if "  F(b & c) & G(" in line)
+    assert (f"in this arena {after_a} is the rejecting sink (no label set of the arena leads "
+            "from there to an accepting cycle)") in err, err
+    assert "rejecting sink" not in _run(capsys, "--task", "tasks/patrol.yaml")[2]
     unsat = tmp_path / "unsat.yaml"
     unsat.write_text(text.replace('"F(a & F(b & F c)) & G !h"', '"F h & G !h"'))
     rc, out, err = _run(capsys, "--task", str(unsat))
