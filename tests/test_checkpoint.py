@@ -188,6 +188,11 @@ def test_a_recorded_config_without_new_fields_reads_back_as_trained() -> None:
     del old["baseline_lambda_hold"], old["lambda_hold"]
     cfg = config_from_record(old)
     assert (cfg.baseline_lambda_hold, cfg.lambda_hold) == (False, False)
+    # and one from before the LDBA was cut to the arena kept its dead states (the same action
+    # shape where every epsilon-move of a state led into one)
+    old = TrainConfig().to_dict()
+    del old["dead_states_sink"]
+    assert config_from_record(old).dead_states_sink is False and TrainConfig().dead_states_sink
     # and one from before baseline_lambda_hold whose algorithm has no lambda held its pi_B's
     old = {**TrainConfig().to_dict(), "lambda_hold": True}
     del old["baseline_lambda_hold"]
