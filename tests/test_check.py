@@ -143,6 +143,23 @@ def test_an_ldba_task_counts_visits_and_the_cost_of_the_whole_episode(tmp_path: 
         "task.satisfied_after = 3")
 
 
+def test_an_ldba_task_names_the_states_its_arena_cuts_off(tmp_path: Path) -> None:
+    """`G(a -> F(a & b)) & G F b` with a and b apart: a, once entered, can never be answered,
+    so the state after a is cut (the planner keeps out of a and visits b)."""
+    text = OPEN.replace("LIMIT", "100000").replace('"F a"', '"G(a -> F(a & b)) & G F b"').replace(
+        "regions:", "regions:\n  b: {shape: circle, center: [1.1, 1.0], radius: 0.3, "
+                    "color: green}").replace("[0.7, 1.0]", "[2.2, 1.0]")
+    c = check(tmp_path, text)
+    from ltl2rm import to_ldba
+
+    ldba = to_ldba("G(a -> F(a & b)) & G F b")
+    after_a = {ldba.step(q, {"a"}) for q in range(len(ldba.states))} - {None}
+    assert c.cut and set(c.cut) == after_a, (c.cut, after_a)
+    assert f"  cut to the arena: {', '.join(f'q{q}' for q in c.cut)} (" in c.lines()[1]
+    assert c.feasible and not c.rollout.violation
+    assert not check(tmp_path, text.replace("G(a -> F(a & b)) & G F b", "G F a & G F b")).cut
+
+
 def test_nearest_surface_names_walls_and_obstacles(tmp_path: Path) -> None:
     spec = load_task(task(tmp_path, OPEN.replace("LIMIT", "1").replace("regions:", """obstacles:
   - {name: post, shape: cylinder, center: [2.0, 1.0], radius: 0.2}

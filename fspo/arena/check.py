@@ -70,6 +70,7 @@ class Check:
     verdict: str
     rollout: Rollout
     tried: tuple[Rollout, ...]  # every rollout, the reported one among them
+    cut: tuple[int, ...] = ()  # the LDBA states the arena cuts off (`dead_states_sink`)
 
     @property
     def cost(self) -> float:
@@ -79,6 +80,10 @@ class Check:
         """The report of `fspo check`, one line each."""
         spec, r = self.spec, self.rollout
         out = [f"{spec.source}: {self.automaton} ({spec.task.formula_class or 'unclassified'})"]
+        if self.cut:
+            out.append(f"  cut to the arena: {', '.join(f'q{q}' for q in self.cut)} (no label "
+                       "set of the arena leads from there to an accepting cycle: the "
+                       "rejecting sink)")
         if r.route is not None:
             out.append(f"  route (grid plan from the start, price {r.price:g}/step): "
                        f"{r.route.steps:.0f} steps, cost {r.route.cost:.0f}, least clearance "
@@ -120,7 +125,12 @@ def check_task(spec: TaskSpec, *, record: bool = False, render_size: int = 400,
         best = rollout(spec, automaton, best.price, record=True, render_size=render_size)
         tried = [best if t.price == best.price else t for t in tried]
     feasible, verdict = judge(spec, best, automaton)
-    return Check(spec, kind, feasible, verdict, best, tuple(tried))
+    cut: tuple[int, ...] = ()
+    if not isinstance(automaton, RewardMachine):
+        from fspo.arena.progress import dead_states
+
+        cut = tuple(sorted(dead_states(_progress(spec, automaton))))
+    return Check(spec, kind, feasible, verdict, best, tuple(tried), cut)
 
 
 def _complete(r: Rollout) -> bool:
