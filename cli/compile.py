@@ -25,7 +25,6 @@ from __future__ import annotations
 import argparse
 import sys
 from pathlib import Path
-from typing import Any
 
 import ltl2rm
 from ltl2rm import DFA, LDBA, Formula, RewardConfig, RewardMachine
@@ -84,6 +83,7 @@ Automaton = LDBA | DFA | RewardMachine
 def _load_task(path: str) -> tuple[str, RewardConfig, str | None]:
     """The task's formula, rewards, and a note on what its episodes do (or None)."""
     from cli.report import print_task_warnings
+    from fspo.arena.automaton import arena_cut, build_automaton
     from fspo.arena.spec import SpecError, load_task  # only here: the arena's light spec loader
 
     try:
@@ -100,9 +100,9 @@ def _load_task(path: str) -> tuple[str, RewardConfig, str | None]:
                 f"{task.accepting_reward:g} per accepting visit, satisfied after "
                 f"{task.satisfied_after} visits without violation (violation reward "
                 f"{task.rewards.violation:g})")
-        dead = _dead_in_arena(spec)
+        dead = arena_cut(spec, build_automaton(spec).automaton)
         if dead:
-            names = ", ".join(f"q{q}" for q in sorted(dead))
+            names = ", ".join(f"q{q}" for q in dead)
             note += (f"; in this arena {names} {'is' if len(dead) == 1 else 'are'} the rejecting "
                      "sink (no label set of the arena leads from there to an accepting cycle): "
                      "no epsilon-move into one is offered, entering one ends the episode "
@@ -111,16 +111,6 @@ def _load_task(path: str) -> tuple[str, RewardConfig, str | None]:
         note = (f"task: {path} keeps going once achieved (episode.after_success: continue): "
                 "a later violation revokes the success")
     return task.formula, task.rewards, note
-
-
-def _dead_in_arena(spec: Any) -> frozenset[int]:
-    """The LDBA states that the product cuts off in the task's arena (`LDBA.without`)."""
-    from fspo.arena.automaton import build_automaton, progress_of
-    from fspo.arena.geometry import Geometry
-    from fspo.arena.progress import dead_states
-
-    ldba = build_automaton(spec).automaton
-    return dead_states(progress_of(ldba, Geometry(spec), [r.name for r in spec.regions]))
 
 
 def _build(

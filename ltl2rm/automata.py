@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import functools
 from collections.abc import Iterable, Iterator, Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from enum import StrEnum
 from typing import Any, Generic, TypeVar
 
@@ -391,12 +391,10 @@ class LDBA:
         cut = frozenset(states)
         if self.initial in cut:
             raise AutomatonError("the initial state cannot be cut off")
-        return LDBA(
-            atoms=self.atoms, states=self.states, initial=self.initial,
+        return replace(
+            self, accepting=self.accepting - cut,
             edges=tuple(e for e in self.edges if e.source not in cut and e.target not in cut),
             epsilon=tuple((s, d) for s, d in self.epsilon if s not in cut and d not in cut),
-            accepting=self.accepting - cut, accepting_component=self.accepting_component,
-            formula=self.formula,
         )
 
     def successors(self, q: int, letter: int) -> frozenset[int]:

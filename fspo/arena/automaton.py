@@ -21,6 +21,7 @@ from fspo.arena.progress import (
     LabelSet,
     Progress,
     arena_label_sets,
+    dead_states,
     ldba_progress,
     rm_progress,
 )
@@ -50,6 +51,17 @@ def progress_of(automaton: Automaton, geometry: Any, names: Sequence[str]) -> Pr
     from fspo.arena.distance_to_go import arena_letters
 
     return rm_progress(automaton, arena_letters(geometry, automaton), label_sets, regions)
+
+
+def arena_cut(spec: TaskSpec, automaton: Automaton) -> tuple[int, ...]:
+    """The LDBA states that the task's arena cuts off (`dead_states`, what `wrap_arena` does
+    with `dead_states_sink`), in order; none for a reward machine."""
+    if not isinstance(automaton, LDBA):
+        return ()
+    from fspo.arena.geometry import Geometry
+
+    progress = progress_of(automaton, Geometry(spec), [r.name for r in spec.regions])
+    return tuple(sorted(dead_states(progress)))
 
 
 def automaton_problems(spec: TaskSpec, *, end_asked: bool) -> list[Problem]:

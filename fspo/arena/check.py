@@ -112,7 +112,7 @@ def check_task(spec: TaskSpec, *, record: bool = False, render_size: int = 400,
                prices: Sequence[float] = PRICES) -> Check:
     """Plan and drive the task (module docstring); `record`: keep the frames of the reported
     rollout (for a GIF)."""
-    from fspo.arena.automaton import build_automaton
+    from fspo.arena.automaton import arena_cut, build_automaton
 
     automaton = build_automaton(spec).automaton
     kind = (f"reward machine, {automaton.num_states} states"
@@ -125,12 +125,7 @@ def check_task(spec: TaskSpec, *, record: bool = False, render_size: int = 400,
         best = rollout(spec, automaton, best.price, record=True, render_size=render_size)
         tried = [best if t.price == best.price else t for t in tried]
     feasible, verdict = judge(spec, best, automaton)
-    cut: tuple[int, ...] = ()
-    if not isinstance(automaton, RewardMachine):
-        from fspo.arena.progress import dead_states
-
-        cut = tuple(sorted(dead_states(_progress(spec, automaton))))
-    return Check(spec, kind, feasible, verdict, best, tuple(tried), cut)
+    return Check(spec, kind, feasible, verdict, best, tuple(tried), arena_cut(spec, automaton))
 
 
 def _complete(r: Rollout) -> bool:
