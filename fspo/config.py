@@ -118,6 +118,9 @@ class TrainConfig(BaseModel):
     dead_states_sink: bool = Field(
         _ARENA.dead_states_sink, description="an LDBA task's states from which the arena "
         "cannot reach an accepting cycle are the rejecting sink")
+    epsilon_lookahead: bool = Field(
+        _ARENA.epsilon_lookahead, description="an LDBA task's epsilon-move is not taken where "
+        "the labels the step ends on send its successor to the rejecting sink")
     # What the agent gets beyond the paper's agent (issue 14). "map": the guide observation and
     # the halo-weighted geodesic distance to go (map knowledge: a planner's way around the
     # obstacles, kept off them). "none": the paper's agent, which observes only its own sensors,
@@ -564,6 +567,7 @@ class TrainConfig(BaseModel):
                             halo_weight=self.halo_weight if mapped else 0.0,
                             region_halo=self.region_halo and mapped,
                             dead_states_sink=self.dead_states_sink,
+                            epsilon_lookahead=self.epsilon_lookahead,
                             time_aware=self.time_aware)
 
     @property

@@ -11,6 +11,8 @@ the RM state is (one entry per LDBA state, then one for the rejecting sink). A s
    nothing. An LDBA without any (`G F a`'s is deterministic) adds no entry.
 2. The env steps with the rest of the action, and the labels of the state it reaches move the
    LDBA: q' = `ldba.step(e_j or q, labels)`, or the rejecting sink where the LDBA has no edge.
+   With `lookahead` (the option `epsilon_lookahead`), a move whose successor has no edge on
+   those labels is not taken: the step is q's own letter-move, as with u <= 0.
 3. The step is *accepting* when q' is an accepting state of the LDBA (ltl2rm builds state-based
    Buchi acceptance: the step's transition enters an accepting state; an epsilon-move alone
    never is one). Staying in `a` under `G F a` is accepting at every step.
@@ -25,6 +27,17 @@ under `F G a`, jumping to `G a` at the first `a` fails where `a` holds only for 
 Folding the move into the next motion step loses no strategy of the product MDP: epsilon-moves
 lead from the initial component into the accepting one, which has none, so a run never takes
 two in a row, and no step is spent standing still for the automaton's bookkeeping.
+
+Why the lookahead loses nothing. A move that the step's own labels reject ends the episode in
+the rejecting sink, with `violation_reward` <= 0 and nothing after it: no choice of the
+product has a lower value, so replacing that outcome by q's letter-move (itself a choice the
+agent had) leaves the optimal value, and the probability of satisfaction, as they are; and the
+run it makes is still a run of the LDBA (the move left out, as the agent may), so an accepted
+product run is still a word of the formula. What it changes is learning: under `F G a` a
+fresh policy guesses "a from now on" outside a on half its steps, and without the lookahead
+each such guess is an episode lost; with it, only a guess taken in a and then broken by
+leaving a ends one. This is the letter-by-letter form of the arena cut (`dead_states_sink`:
+states no label set of the arena saves), which it complements.
 
 Reward and discount: the probability of satisfaction. Bozkurt et al. ("Control synthesis from
 linear temporal logic specifications using model-free reinforcement learning", ICRA 2020,
@@ -72,7 +85,8 @@ class LDBAProductWrapper(gym.Wrapper):
     one more action entry for the epsilon-moves where the LDBA has any."""
 
     def __init__(self, env: gym.Env, ldba: LDBA, *, accepting_reward: float = 1.0,
-                 violation_reward: float = 0.0, satisfied_after: int = 2) -> None:
+                 violation_reward: float = 0.0, satisfied_after: int = 2,
+                 lookahead: bool = False) -> None:
         super().__init__(env)
         base, acts = env.observation_space, env.action_space
         if not isinstance(base, gym.spaces.Box) or not isinstance(acts, gym.spaces.Box):
@@ -83,6 +97,7 @@ class LDBAProductWrapper(gym.Wrapper):
         self.accepting_reward = float(accepting_reward)
         self.violation_reward = float(violation_reward)
         self.satisfied_after = satisfied_after
+        self.lookahead = lookahead
         n = len(ldba.states)
         self.sink = n
         self.observation_space = gym.spaces.Box(
@@ -124,15 +139,18 @@ class LDBAProductWrapper(gym.Wrapper):
         return np.concatenate((obs, self._eye[self._q])), info
 
     def step(self, action: Any) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
-        q, jump = self._q, None
+        jump = None
         if self.has_epsilon:
             action = np.asarray(action)
-            jump = self.epsilon_move(q, float(action[-1]))
+            jump = self.epsilon_move(self._q, float(action[-1]))
             action = action[:-1]
-            if jump is not None:
-                q = jump
         obs, _, terminated, truncated, info = self.env.step(action)
+        q = self._q if jump is None else jump
         nxt = self._letter_move(q, info["labels"])
+        if jump is not None and self.lookahead and nxt == self.sink:
+            # the guess dies on the labels the step ends on: the letter-move from q instead
+            q, jump = self._q, None
+            nxt = self._letter_move(q, info["labels"])
         accepting = self._accepting[nxt]
         violated = nxt == self.sink and q != self.sink
         self._q = nxt

@@ -58,6 +58,12 @@ class ArenaOptions:
     # a letter-move into one ends the episode as a violation. false: such states are kept,
     # and an episode in one runs to the time limit without a visit
     dead_states_sink: bool = True
+    # an LDBA task's epsilon-move is taken only if its successor survives the labels where the
+    # step ends; a guess those labels reject at once (`F G a`'s "a from now on", taken outside
+    # a) is the step's letter-move from the state itself instead. No strategy loses by it: such
+    # a guess ends the episode in the rejecting sink, whose value no other choice is below
+    # (fspo.arena.ldba_wrapper). false: the guess is taken and the episode ends there
+    epsilon_lookahead: bool = False
     time_aware: bool = False
 
     def __post_init__(self) -> None:
