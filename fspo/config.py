@@ -18,7 +18,7 @@ from typing import Annotated, Any, Literal, get_args
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, ValidationInfo, field_validator
 
-from fspo.arena.options import ArenaOptions, Distance, RmPotential, Shaping
+from fspo.arena.options import ArenaOptions, Distance, EpsilonEncoding, RmPotential, Shaping
 from fspo.validation import (
     Document,
     FileError,
@@ -121,6 +121,9 @@ class TrainConfig(BaseModel):
     epsilon_lookahead: bool = Field(
         _ARENA.epsilon_lookahead, description="an LDBA task's epsilon-move is not taken where "
         "the labels the step ends on send its successor to the rejecting sink")
+    epsilon_encoding: EpsilonEncoding = Field(
+        _ARENA.epsilon_encoding, description="how the action chooses among an LDBA state's "
+        "epsilon-successors: argmax (one entry each) or share (one entry cut in shares)")
     # What the agent gets beyond the paper's agent (issue 14). "map": the guide observation and
     # the halo-weighted geodesic distance to go (map knowledge: a planner's way around the
     # obstacles, kept off them). "none": the paper's agent, which observes only its own sensors,
@@ -568,6 +571,7 @@ class TrainConfig(BaseModel):
                             region_halo=self.region_halo and mapped,
                             dead_states_sink=self.dead_states_sink,
                             epsilon_lookahead=self.epsilon_lookahead,
+                            epsilon_encoding=self.epsilon_encoding,
                             time_aware=self.time_aware)
 
     @property

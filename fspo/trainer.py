@@ -84,24 +84,29 @@ class Trainer:
         self.elapsed = 0.0
 
     def _epsilon_prior(self, rate: float) -> None:
-        """A fresh policy over an LDBA product with epsilon-moves takes a move (the action's
-        last entry > 0) with probability `rate` per step, not half the steps: a guess taken
+        """A fresh policy over an LDBA product with epsilon-moves takes a move (an epsilon
+        entry of the action > 0) with probability `rate` per step, not half the steps: a guess taken
         early can doom an episode long before its end (under `G((a & !b & F b) -> (c U b))
         & G F a` a guess at the start makes every later entry into a a violation), so at a
         move on half the steps no episode ever reaches the place where the guess pays."""
         from fspo.networks import GaussianActor
 
         try:
-            has_epsilon = bool(self.envs.get_attr("has_epsilon")[0])
+            width = int(self.envs.get_attr("width")[0])
         except AttributeError:  # not an LDBA product: no epsilon entry
-            has_epsilon = False
+            width = 0
         actor = getattr(self.agent.policy, "actor", None)
-        if not has_epsilon or not isinstance(actor, GaussianActor):
-            why = "not a Gaussian policy" if has_epsilon else "no epsilon entry in this task"
+        if not width or not isinstance(actor, GaussianActor):
+            why = "not a Gaussian policy" if width else "no epsilon entry in this task"
             self.log(f"epsilon_move_rate: {why}: ignored")
             return
-        mean = actor.start_positive_rate(self.act_dim - 1, rate)
-        self.log(f"epsilon_move_rate {rate:g}: the epsilon entry's mean starts at {mean:.3f}")
+        # one entry per successor (epsilon_encoding argmax): each > 0 at the rate that makes
+        # some entry > 0, a move, at `rate` where a state has all `width` successors
+        each = 1.0 - (1.0 - rate) ** (1.0 / width)
+        for dim in range(self.act_dim - width, self.act_dim):
+            mean = actor.start_positive_rate(dim, each)
+        what = "entry's mean starts" if width == 1 else f"{width} entries' means start"
+        self.log(f"epsilon_move_rate {rate:g}: the epsilon {what} at {mean:.3f}")
 
     def _check_spaces(self, baseline: Policy | None, init: Policy | None) -> tuple[int, int]:
         cfg = self.cfg

@@ -135,18 +135,16 @@ def test_several_epsilon_successors_split_the_positive_half() -> None:
     assert env.epsilon_move(q, float("nan")) is None
 
 
-def test_the_planners_epsilon_entry_is_decoded_to_the_successor_it_chose() -> None:
-    """A round trip: `Guesses.entry` (the scripted planner's side) through the wrapper's
-    `epsilon_move` gives back each successor of every state, and no move for None."""
-    from fspo.arena.guesses import Guesses
-
+@pytest.mark.parametrize("encoding", ["share", "argmax"])
+def test_the_planners_epsilon_entries_are_decoded_to_the_successor_it_chose(encoding) -> None:
+    """A round trip: `epsilon_entries` (the scripted planner's side) through `epsilon_move`
+    gives back each successor of every state, and no move for None."""
     for formula in ("F G a | G F b", "F G a", "(F G a | F G b) & G !h"):
-        env = product(formula)
-        guesses = Guesses(env.ldba, None, None, frozenset(), 0.1)  # the encoding needs no more
+        env = product(formula, encoding=encoding)
         for q in range(len(env.ldba.states)):
-            assert env.epsilon_move(q, guesses.entry(q, None)) is None
+            assert env.epsilon_move(q, env.epsilon_entries(q, None)) is None
             for e in env.ldba.epsilon_successors(q):
-                assert env.epsilon_move(q, guesses.entry(q, e)) == e, (formula, q, e)
+                assert env.epsilon_move(q, env.epsilon_entries(q, e)) == e, (formula, q, e)
 
 
 def test_the_violation_reward_and_the_sink_of_a_deterministic_ldba() -> None:

@@ -17,8 +17,8 @@ rules:
   point and the successor survives the labels at the robot's next position, guessed from its
   last step.
 
-The action's epsilon entry encodes the choice (`entry`): -1 for none, else the middle of the
-successor's share of (0, 1], as `fspo.arena.ldba_wrapper` decodes it.
+The product encodes the choice in the action (`LDBAProductWrapper.epsilon_entries`, the
+inverse of its `epsilon_move`).
 """
 
 from __future__ import annotations
@@ -84,8 +84,3 @@ class Guesses:
     def saw(self, pose: Sequence[float]) -> None:
         """The pose of this step, for the next step's guess of where the robot goes."""
         self.last = (pose[0], pose[1])
-
-    def entry(self, q: int, jump: int | None) -> float:
-        """The action's epsilon entry for taking `jump` in q (None: no move)."""
-        successors = self.successors.get(q, [])
-        return -1.0 if jump is None else (successors.index(jump) + 0.5) / len(successors)

@@ -4,11 +4,20 @@ formula no finite prefix decides (`G F a`, `F G a`, `G(a -> F b)`), which have n
 The product's state is the env's and the LDBA state q, appended to the observation one-hot as
 the RM state is (one entry per LDBA state, then one for the rejecting sink). A step from q:
 
-1. The epsilon-move, the agent's choice. Where the LDBA has epsilon-moves, the action has one
-   entry more than the env's, u in [-1, 1], last: u <= 0 takes none; u in (0, 1] takes the
-   epsilon-successor e_j of q, j = min(m - 1, floor(u m)) for the successors e_0 < ... <
-   e_{m-1} of q ((0, 1] cut in m equal parts). In a state without epsilon-moves u does
-   nothing. An LDBA without any (`G F a`'s is deterministic) adds no entry.
+1. The epsilon-move, the agent's choice. Where the LDBA has epsilon-moves, the action has
+   entries after the env's, u in [-1, 1] each, which choose among q's epsilon-successors
+   e_0 < ... < e_{m-1} (`encoding`, the option `epsilon_encoding`):
+   - "argmax": one entry per successor, as many as the most any state has
+     (`width`); the largest of q's m entries, u_j, takes e_j if u_j > 0, else no move. A
+     policy holds a choice by the entries' means apart, whatever the noise on each.
+   - "share" (the first encoding): one entry u; u <= 0
+     takes none, u in (0, 1] takes e_j, j = min(m - 1, floor(u m)) ((0, 1] cut in m equal
+     parts). Under exploration noise around a share's middle the neighbouring share is
+     drawn too: on `G F a -> G F b` a policy meaning e_0 ("never a again", a visit each
+     step) drew e_1 ("b again and again") in 15 % of its episodes, and stood without a visit.
+   Where every state has at most one successor, the two are the same single entry. In a state
+   without epsilon-moves the entries do nothing. An LDBA without any (`G F a`'s is
+   deterministic) adds none.
 2. The env steps with the rest of the action, and the labels of the state it reaches move the
    LDBA: q' = `ldba.step(e_j or q, labels)`, or the rejecting sink where the LDBA has no edge.
    With `lookahead` (the option `epsilon_lookahead`), a move whose successor has no edge on
@@ -72,6 +81,7 @@ reward), `is_success`, `violation` (the step entered the rejecting sink).
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from typing import Any
 
 import gymnasium as gym
@@ -80,13 +90,16 @@ import numpy as np
 from ltl2rm.automata import LDBA
 
 
+ENCODINGS = ("argmax", "share")  # of the epsilon entries (module docstring, 1.)
+
+
 class LDBAProductWrapper(gym.Wrapper):
     """Reward per accepting visit of the LDBA; LDBA state one-hot after the env's observation;
     one more action entry for the epsilon-moves where the LDBA has any."""
 
     def __init__(self, env: gym.Env, ldba: LDBA, *, accepting_reward: float = 1.0,
                  violation_reward: float = 0.0, satisfied_after: int = 2,
-                 lookahead: bool = False) -> None:
+                 lookahead: bool = False, encoding: str = "share") -> None:
         super().__init__(env)
         base, acts = env.observation_space, env.action_space
         if not isinstance(base, gym.spaces.Box) or not isinstance(acts, gym.spaces.Box):
@@ -108,10 +121,16 @@ class LDBAProductWrapper(gym.Wrapper):
         # per state (the sink last): its epsilon-successors, in order
         self._eps = (*(tuple(sorted(ldba.epsilon_successors(q))) for q in range(n)), ())
         self.has_epsilon = any(self._eps)
-        if self.has_epsilon:
+        if encoding not in ENCODINGS:
+            raise ValueError(f"encoding {encoding!r} is not one of {', '.join(ENCODINGS)}")
+        self.encoding = encoding
+        # the action entries after the env's: none, one (share), or one per successor (argmax)
+        self.width = (0 if not self.has_epsilon else 1 if encoding == "share"
+                      else max(len(e) for e in self._eps))
+        if self.width:
             self.action_space = gym.spaces.Box(
-                np.append(acts.low, np.float32(-1.0)).astype(np.float32),
-                np.append(acts.high, np.float32(1.0)).astype(np.float32),
+                np.append(acts.low, np.full(self.width, -1.0, np.float32)).astype(np.float32),
+                np.append(acts.high, np.ones(self.width, np.float32)).astype(np.float32),
                 dtype=np.float32,
             )
         self._accepting = (*(q in ldba.accepting for q in range(n)), False)
@@ -121,13 +140,36 @@ class LDBAProductWrapper(gym.Wrapper):
         self._q = ldba.initial
         self._visits = 0
 
-    def epsilon_move(self, q: int, u: float) -> int | None:
-        """The epsilon-successor that action entry u takes from q (None: no move)."""
+    def epsilon_move(self, q: int, u: float | Sequence[float]) -> int | None:
+        """The epsilon-successor that the action's epsilon entries u (a number where there is
+        one) take from q (None: no move)."""
         successors = self._eps[q]
-        if not successors or not u > 0.0:  # NaN takes none either
+        entries = np.atleast_1d(np.asarray(u, dtype=np.float64))
+        if not successors:
             return None
         m = len(successors)
-        return successors[min(m - 1, int(min(u, 1.0) * m))]
+        if self.encoding == "share":
+            x = float(entries[0])
+            if not x > 0.0:  # NaN takes none either
+                return None
+            return successors[min(m - 1, int(min(x, 1.0) * m))]
+        mine = entries[:m]
+        j = int(np.argmax(mine))  # a NaN is the argmax and is not > 0: no move
+        return successors[j] if mine[j] > 0.0 else None
+
+    def epsilon_entries(self, q: int, jump: int | None) -> np.ndarray:
+        """The action's epsilon entries that take `jump` from q (None: no move), the
+        inverse of `epsilon_move`: the scripted planner's side."""
+        out = np.full(self.width, -1.0, np.float32)
+        if jump is None:
+            return out
+        successors = self._eps[q]
+        j = successors.index(jump)
+        if self.encoding == "share":
+            out[0] = (j + 0.5) / len(successors)
+        else:
+            out[j] = 1.0
+        return out
 
     def reset(
         self, *, seed: int | None = None, options: dict[str, Any] | None = None
@@ -140,10 +182,10 @@ class LDBAProductWrapper(gym.Wrapper):
 
     def step(self, action: Any) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
         jump = None
-        if self.has_epsilon:
+        if self.width:
             action = np.asarray(action)
-            jump = self.epsilon_move(self._q, float(action[-1]))
-            action = action[:-1]
+            jump = self.epsilon_move(self._q, action[-self.width:])
+            action = action[:-self.width]
         obs, _, terminated, truncated, info = self.env.step(action)
         q = self._q if jump is None else jump
         nxt = self._letter_move(q, info["labels"])

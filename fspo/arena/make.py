@@ -105,7 +105,7 @@ def wrap_arena(env: Any, automaton: RewardMachine | LDBA, opts: ArenaOptions) ->
                                 opts.region_halo)
     out: gym.Env
     if isinstance(automaton, LDBA):
-        out, state_key = _ldba_product(env, automaton, opts.epsilon_lookahead), "ldba_state"
+        out, state_key = _ldba_product(env, automaton, opts), "ldba_state"
     else:
         out = RewardMachineWrapper(env, automaton,
                                    keep_going=task.episode.after_success == "continue")
@@ -125,11 +125,12 @@ def wrap_arena(env: Any, automaton: RewardMachine | LDBA, opts: ArenaOptions) ->
     return out
 
 
-def _ldba_product(env: Any, ldba: LDBA, lookahead: bool) -> gym.Env:
+def _ldba_product(env: Any, ldba: LDBA, opts: ArenaOptions) -> gym.Env:
     task = env.task.task
     return LDBAProductWrapper(env, ldba, accepting_reward=task.accepting_reward,
                               violation_reward=task.rewards.violation,
-                              satisfied_after=task.satisfied_after, lookahead=lookahead)
+                              satisfied_after=task.satisfied_after,
+                              lookahead=opts.epsilon_lookahead, encoding=opts.epsilon_encoding)
 
 
 def _potential(automaton: RewardMachine | LDBA, progress: Progress, to_go: DistanceToGo | None,

@@ -19,9 +19,11 @@ from typing import Any, Literal, get_args
 Shaping = Literal["none", "rm", "rm+distance"]
 Distance = Literal["geodesic", "euclidean"]
 RmPotential = Literal["stages", "value"]
+EpsilonEncoding = Literal["argmax", "share"]
 SHAPINGS: tuple[str, ...] = get_args(Shaping)
 DISTANCES: tuple[str, ...] = get_args(Distance)
 RM_POTENTIALS: tuple[str, ...] = get_args(RmPotential)
+EPSILON_ENCODINGS: tuple[str, ...] = get_args(EpsilonEncoding)
 
 
 @dataclass(frozen=True)
@@ -64,6 +66,11 @@ class ArenaOptions:
     # a guess ends the episode in the rejecting sink, whose value no other choice is below
     # (fspo.arena.ldba_wrapper). false: the guess is taken and the episode ends there
     epsilon_lookahead: bool = False
+    # how the action chooses among a state's epsilon-successors (fspo.arena.ldba_wrapper):
+    # "argmax", one entry per successor, the largest > 0 taken; "share", one entry whose
+    # (0, 1] is cut in one share per successor (a neighbouring share is drawn under noise).
+    # The same single entry where no state has two successors
+    epsilon_encoding: EpsilonEncoding = "share"
     time_aware: bool = False
 
     def __post_init__(self) -> None:
@@ -80,7 +87,8 @@ class ArenaOptions:
         if out:
             return out
         for name, allowed in (("shaping", SHAPINGS), ("distance", DISTANCES),
-                              ("rm_potential", RM_POTENTIALS)):
+                              ("rm_potential", RM_POTENTIALS),
+                              ("epsilon_encoding", EPSILON_ENCODINGS)):
             if getattr(self, name) not in allowed:
                 out.append(f"{name} {getattr(self, name)!r} is not one of {', '.join(allowed)}")
         if not 0.0 < self.shaping_gamma < 1.0:

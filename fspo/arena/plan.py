@@ -474,6 +474,8 @@ class TaskPlanner:
                         and env.action_space.shape[0] > env.unwrapped.action_space.shape[0])
         self.guesses = (Guesses(automaton, self.progress, self.geometry, self.atoms,
                                 self.JUMP_NEAR) if self.ldba else None)
+        # the product's encoding of a guess in the action (fspo.arena.ldba_wrapper)
+        self._entries = env.get_wrapper_attr("epsilon_entries") if self.epsilon else None
         self.price = price
         self.terrain = Terrain.of(self.spec, resolution)
         self._automaton = automaton
@@ -529,9 +531,9 @@ class TaskPlanner:
         if not hold:
             self._watch(plan_for, pose)
         move = np.zeros(2, dtype=np.float32) if hold else self.ctl.action(pose)
-        if not self.epsilon or self.guesses is None:
+        if self._entries is None:
             return move
-        return np.append(move, np.float32(self.guesses.entry(q, jump))).astype(np.float32)
+        return np.append(move, self._entries(q, jump)).astype(np.float32)
 
     def _plan(self, q: int, pose: Sequence[float]) -> None:
         """The cheapest route from here to the goal in q (nothing to do: no route)."""
