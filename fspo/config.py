@@ -672,7 +672,8 @@ RECORDED_BEFORE = {
     "proj_keep_reward": False, "proj_cost_cut": None, "j_episodes": None, "baseline_keep": "last",
     "keep": "last", "lambda_anneal": None, "baseline_lambda_anneal": None, "lambda_hold": False,
     "baseline_lambda_hold": False, "lambda_kp": 0.0, "lambda_kd": 0.0, "baseline_lambda_kp": 0.0,
-    "baseline_lambda_kd": 0.0, "dead_states_sink": False,
+    "baseline_lambda_kd": 0.0, "dead_states_sink": False, "epsilon_lookahead": False,
+    "epsilon_encoding": "share",
 }
 
 

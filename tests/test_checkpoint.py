@@ -193,6 +193,12 @@ def test_a_recorded_config_without_new_fields_reads_back_as_trained() -> None:
     old = TrainConfig().to_dict()
     del old["dead_states_sink"]
     assert config_from_record(old).dead_states_sink is False and TrainConfig().dead_states_sink
+    # and one from before the epsilon entries had an encoding chose by shares, one entry
+    # (its action shape), and took every guess
+    old = TrainConfig().to_dict()
+    del old["epsilon_encoding"], old["epsilon_lookahead"]
+    cfg = config_from_record(old)
+    assert (cfg.epsilon_encoding, cfg.epsilon_lookahead) == ("share", False)
     # and one from before baseline_lambda_hold whose algorithm has no lambda held its pi_B's
     old = {**TrainConfig().to_dict(), "lambda_hold": True}
     del old["baseline_lambda_hold"]

@@ -141,11 +141,11 @@ def test_in_the_env_a_step_into_a_dead_state_ends_the_episode_as_a_violation() -
 
 def test_a_task_without_dead_states_steps_as_with_the_option_off() -> None:
     task = _task("F G a | F G b", (2.6, 1.6))
-    rng = np.random.default_rng(3)
-    actions = rng.uniform(-1, 1, size=(40, 3)).astype(np.float32)
     runs = []
     for on in (True, False):
         env = gym.make("fspo/Arena-v0", task=task, dead_states_sink=on)
+        rng = np.random.default_rng(3)  # the same actions, as wide as the env's
+        actions = rng.uniform(-1, 1, size=(40, env.action_space.shape[0])).astype(np.float32)
         obs, _ = env.reset(seed=0)
         seen = [obs]
         for a in actions:

@@ -109,8 +109,9 @@ def test_a_noisy_choice_of_the_first_successor() -> None:
     assert miss_argmax < 0.02
 
 
-def test_the_option_reaches_the_arena() -> None:
+def test_the_option_reaches_the_arena_and_argmax_is_the_default() -> None:
     cfg = TrainConfig(task="tasks/patrol.yaml")
-    assert cfg.replace(epsilon_encoding="argmax").arena_options().epsilon_encoding == "argmax"
+    assert cfg.epsilon_encoding == "argmax" == cfg.arena_options().epsilon_encoding
+    assert cfg.replace(epsilon_encoding="share").arena_options().epsilon_encoding == "share"
     with pytest.raises(ValueError, match="encoding 'x'"):
         product(TWO, "x")

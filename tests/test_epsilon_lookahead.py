@@ -83,15 +83,13 @@ def paired_drive(formula: Any, seed: int, steps: int = 80) -> tuple[int, int]:
     q = ldba.initial
     acted = taken = 0
     for _ in range(steps):
-        action = np.array([rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0)], np.float32)
-        if not plain.has_epsilon:
-            action = action[:1]
+        action = rng.uniform(-1.0, 1.0, 1 + plain.width).astype(np.float32)
         plain._q = q  # the same state before the step; the line env moves alike
         plain.env.x, plain.env.t = look.env.x, look.env.t
         _, _, term, trunc, info = look.step(action)
         _, _, _, _, other = plain.step(action)
         labels = info["labels"]
-        guessed = plain.has_epsilon and plain.epsilon_move(q, float(action[-1]))
+        guessed = plain.epsilon_move(q, action[1:]) if plain.width else None
         letter = ldba.step(q, labels)
         own = look.sink if letter is None else letter
         # the lookahead's guesses never die on their own step

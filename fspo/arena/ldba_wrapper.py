@@ -7,12 +7,12 @@ the RM state is (one entry per LDBA state, then one for the rejecting sink). A s
 1. The epsilon-move, the agent's choice. Where the LDBA has epsilon-moves, the action has
    entries after the env's, u in [-1, 1] each, which choose among q's epsilon-successors
    e_0 < ... < e_{m-1} (`encoding`, the option `epsilon_encoding`):
-   - "argmax": one entry per successor, as many as the most any state has
+   - "argmax" (the default): one entry per successor, as many as the most any state has
      (`width`); the largest of q's m entries, u_j, takes e_j if u_j > 0, else no move. A
      policy holds a choice by the entries' means apart, whatever the noise on each.
-   - "share" (the first encoding): one entry u; u <= 0
-     takes none, u in (0, 1] takes e_j, j = min(m - 1, floor(u m)) ((0, 1] cut in m equal
-     parts). Under exploration noise around a share's middle the neighbouring share is
+   - "share" (the first encoding; runs recorded before the option read back with it): one
+     entry u; u <= 0 takes none, u in (0, 1] takes e_j, j = min(m - 1, floor(u m)) ((0, 1]
+     cut in m equal parts). Under exploration noise around a share's middle the neighbouring share is
      drawn too: on `G F a -> G F b` a policy meaning e_0 ("never a again", a visit each
      step) drew e_1 ("b again and again") in 15 % of its episodes, and stood without a visit.
    Where every state has at most one successor, the two are the same single entry. In a state
@@ -26,11 +26,15 @@ the RM state is (one entry per LDBA state, then one for the rejecting sink). A s
    Buchi acceptance: the step's transition enters an accepting state; an epsilon-move alone
    never is one). Staying in `a` under `G F a` is accepting at every step.
 
-Why an action entry, and why in the same step as the motion. In the product MDP of Hahn et al.
+Why action entries, and why in the same step as the motion. In the product MDP of Hahn et al.
 (2019) and Bozkurt et al. (2020) epsilon-moves are extra actions that change q and leave the
 env's state alone. The learners here are Gaussian over a Box: a discrete action would need
-another policy head, while one more Box entry thresholded here is learned like the wheel
-commands (a random policy takes an offered move half the time). Taking the move by a fixed
+another policy head in every algorithm, while Box entries thresholded here are learned like
+the wheel commands (a random policy takes an offered move half the time where q has one
+successor; with argmax and two, 3/4). One entry per successor, the largest taken, is a
+discrete choice by Gaussian scores (a Thurstone model): a policy is as sure of it as its
+entries' means are apart in units of their noise, where one entry cut in shares caps that at
+half a share's width for every successor but the last. Taking the move by a fixed
 rule in the env instead (at the first chance, say) would not be the agent's choice, and loses:
 under `F G a`, jumping to `G a` at the first `a` fails where `a` holds only for a while.
 Folding the move into the next motion step loses no strategy of the product MDP: epsilon-moves
@@ -99,7 +103,7 @@ class LDBAProductWrapper(gym.Wrapper):
 
     def __init__(self, env: gym.Env, ldba: LDBA, *, accepting_reward: float = 1.0,
                  violation_reward: float = 0.0, satisfied_after: int = 2,
-                 lookahead: bool = False, encoding: str = "share") -> None:
+                 lookahead: bool = False, encoding: str = "argmax") -> None:
         super().__init__(env)
         base, acts = env.observation_space, env.action_space
         if not isinstance(base, gym.spaces.Box) or not isinstance(acts, gym.spaces.Box):

@@ -68,9 +68,10 @@ class ArenaOptions:
     epsilon_lookahead: bool = False
     # how the action chooses among a state's epsilon-successors (fspo.arena.ldba_wrapper):
     # "argmax", one entry per successor, the largest > 0 taken; "share", one entry whose
-    # (0, 1] is cut in one share per successor (a neighbouring share is drawn under noise).
-    # The same single entry where no state has two successors
-    epsilon_encoding: EpsilonEncoding = "share"
+    # (0, 1] is cut in one share per successor (a neighbouring share is drawn under noise:
+    # beem-01-w `(G F b & G F a) -> G F c` 93 % satisfied with it, 100 % with argmax). The
+    # same single entry where no state has two successors
+    epsilon_encoding: EpsilonEncoding = "argmax"
     time_aware: bool = False
 
     def __post_init__(self) -> None:
