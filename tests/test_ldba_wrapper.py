@@ -122,8 +122,8 @@ def test_an_offered_move_is_taken_only_where_q_has_one() -> None:
 
 
 def test_several_epsilon_successors_split_the_positive_half() -> None:
-    """The share encoding. F G a | G F b: the state after a & b has two epsilon-successors e0 < e1; u in (0, 1/2)
-    takes e0, [1/2, 1] e1, u <= 0 none."""
+    """The share encoding. F G a | G F b: the state after a & b has two epsilon-successors
+    e0 < e1; u in (0, 1/2) takes e0, [1/2, 1] e1, u <= 0 none."""
     env = product("F G a | G F b", encoding="share")
     ldba = env.ldba
     multi = [q for q in range(len(ldba.states)) if len(ldba.epsilon_successors(q)) == 2]

@@ -12,9 +12,10 @@ the RM state is (one entry per LDBA state, then one for the rejecting sink). A s
      policy holds a choice by the entries' means apart, whatever the noise on each.
    - "share" (the first encoding; runs recorded before the option read back with it): one
      entry u; u <= 0 takes none, u in (0, 1] takes e_j, j = min(m - 1, floor(u m)) ((0, 1]
-     cut in m equal parts). Under exploration noise around a share's middle the neighbouring share is
-     drawn too: on `G F a -> G F b` a policy meaning e_0 ("never a again", a visit each
-     step) drew e_1 ("b again and again") in 15 % of its episodes, and stood without a visit.
+     cut in m equal parts). Under exploration noise around a share's middle the neighbouring
+     share is drawn too: on `G F a -> G F b` a policy meaning e_0 ("never a again", a visit
+     each step) drew e_1 ("b again and again") in 15 % of its episodes, and stood there
+     without a visit.
    Where every state has at most one successor, the two are the same single entry. In a state
    without epsilon-moves the entries do nothing. An LDBA without any (`G F a`'s is
    deterministic) adds none.
