@@ -1,5 +1,5 @@
 """epsilon_move_rate: a fresh policy over an LDBA product with epsilon-moves takes a move on
-the given share of its steps (the action's last entry > 0), not on half of them."""
+the given share of its steps (an epsilon entry of the action > 0), not on half of them."""
 
 from __future__ import annotations
 
@@ -63,4 +63,20 @@ def test_the_trainer_sets_it_only_where_the_task_has_epsilon_moves(tmp_path: Pat
     assert tr.act_dim == 2
     assert np.allclose(tr.policy.actor.mean_net[-1].bias.detach().numpy(), 0.0)
     assert any("no epsilon entry in this task: ignored" in ln for ln in lines)
+    tr.envs.close()
+
+
+def test_with_one_entry_per_guess_some_entry_is_positive_at_the_rate(tmp_path: Path) -> None:
+    """(F G a | F G b) & G !h: a state with two guesses, so two entries (argmax); each is set
+    to 1 - sqrt(1 - 0.05) = 0.02532, so that P(some entry > 0) = 1 - (1 - 0.02532)^2 = 0.05:
+    Phi^-1(0.02532) = -1.9545, times the std e^-0.5."""
+    task = ROOT / "bench" / "suite-eps" / "holdout-17-reach_avoid-fgab.yaml"
+    lines: list[str] = []
+    tr = Trainer(_config(task, epsilon_move_rate=0.05), tmp_path / "a", log=lines.append)
+    bias = tr.policy.actor.mean_net[-1].bias.detach()
+    assert tr.act_dim == 4
+    assert [float(b) for b in bias[2:]] == pytest.approx([math.exp(-0.5) * -1.9545] * 2,
+                                                         abs=1e-3)
+    assert float(bias[0]) == float(bias[1]) == 0.0
+    assert any("the epsilon 2 entries' means start at" in ln for ln in lines)
     tr.envs.close()
