@@ -469,7 +469,7 @@ class TaskPlanner:
         self.atoms = frozenset(automaton.atoms)
         self.ldba = isinstance(automaton, LDBA)
         self.state_key = "ldba_state" if self.ldba else "rm_state"
-        # the epsilon entry of the action: only over an LDBA that has epsilon-moves
+        # the epsilon entries of the action: only over an LDBA that has epsilon-moves
         self.epsilon = (self.ldba
                         and env.action_space.shape[0] > env.unwrapped.action_space.shape[0])
         self.guesses = (Guesses(automaton, self.progress, self.geometry, self.atoms,
