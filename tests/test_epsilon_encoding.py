@@ -49,7 +49,8 @@ def test_argmax_decodes_the_largest_positive_entry() -> None:
     env = product(TWO, "argmax")
     q, e0, e1 = two_successor_state(env)
     cases = {(-1.0, -1.0): None, (0.0, 0.0): None, (0.2, -1.0): e0, (0.2, 0.3): e1,
-             (0.9, 0.3): e0, (-0.5, 0.01): e1, (float("nan"), 1.0): None, (7.0, 1.0): e0}
+             (0.9, 0.3): e0, (-0.5, 0.01): e1, (float("nan"), 1.0): None, (7.0, 1.0): e0,
+             (1.0, 1.0): e0}  # a tie (both clipped to 1) goes to the first
     assert {u: env.epsilon_move(q, u) for u in cases} == cases
     # a state with one successor reads only the first entry
     (one,) = [p for p in range(len(env.ldba.states))

@@ -8,7 +8,8 @@ the RM state is (one entry per LDBA state, then one for the rejecting sink). A s
    entries after the env's, u in [-1, 1] each, which choose among q's epsilon-successors
    e_0 < ... < e_{m-1} (`encoding`, the option `epsilon_encoding`):
    - "argmax" (the default): one entry per successor, as many as the most any state has
-     (`width`); the largest of q's m entries, u_j, takes e_j if u_j > 0, else no move. A
+     (`width`); the largest of q's m entries, u_j, takes e_j if u_j > 0, else no move (a tie,
+     as when the learner's clip to [-1, 1] sets two entries to 1, goes to the first). A
      policy holds a choice by the entries' means apart, whatever the noise on each.
    - "share" (the first encoding; runs recorded before the option read back with it): one
      entry u; u <= 0 takes none, u in (0, 1] takes e_j, j = min(m - 1, floor(u m)) ((0, 1]
