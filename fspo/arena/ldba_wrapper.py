@@ -93,10 +93,8 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
+from fspo.arena.options import EPSILON_ENCODINGS
 from ltl2rm.automata import LDBA
-
-
-ENCODINGS = ("argmax", "share")  # of the epsilon entries (module docstring, 1.)
 
 
 class LDBAProductWrapper(gym.Wrapper):
@@ -126,13 +124,13 @@ class LDBAProductWrapper(gym.Wrapper):
         )
         # per state (the sink last): its epsilon-successors, in order
         self._eps = (*(tuple(sorted(ldba.epsilon_successors(q))) for q in range(n)), ())
-        self.has_epsilon = any(self._eps)
-        if encoding not in ENCODINGS:
-            raise ValueError(f"encoding {encoding!r} is not one of {', '.join(ENCODINGS)}")
+        if encoding not in EPSILON_ENCODINGS:
+            raise ValueError(f"encoding {encoding!r} is not one of "
+                             f"{', '.join(EPSILON_ENCODINGS)}")
         self.encoding = encoding
         # the action entries after the env's: none, one (share), or one per successor (argmax)
-        self.width = (0 if not self.has_epsilon else 1 if encoding == "share"
-                      else max(len(e) for e in self._eps))
+        most = max(len(e) for e in self._eps)
+        self.width = min(most, 1) if encoding == "share" else most
         if self.width:
             self.action_space = gym.spaces.Box(
                 np.append(acts.low, np.full(self.width, -1.0, np.float32)).astype(np.float32),
