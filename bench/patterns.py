@@ -72,6 +72,57 @@ def moved(trail: list[tuple[float, float]]) -> float:
     return sum(math.dist(p, q) for p, q in itertools.pairwise(trail))
 
 
+def write_tasks(out: Path, base: str, split: str, pattern: str, formula: str, seed: int,
+                steps: int, what: str, by: str = "bench/patterns.py",
+                variants: dict[str, str] = VARIANTS) -> tuple[list[dict], list[dict]]:
+    """The tasks of one formula over a..d (one a variant) on the arena of four-region sequence
+    seed `seed`, written under `out` (each file headed by `what` and `by`): their manifest
+    entries, and the variants rejected, with why."""
+    manifest: list[dict] = []
+    rejected: list[dict] = []
+    t0 = time.perf_counter()
+    arena = generate_task(seed, "sequence", len(REGIONS), name=base)
+    doc = yaml.safe_load(arena.text)
+    for suffix, form in variants.items():
+        f = form.format(formula)
+        note = (f"{what}: {pattern!r} on the arena of sequence seed {seed}, attempt "
+                f"{arena.attempt} ({by})")
+        outcome = swap_task(doc, f, steps, suffix, note)
+        name = f"{base}-{suffix}"
+        if isinstance(outcome, Rejected):
+            rejected.append({"name": name, "pattern": pattern, "formula": f,
+                             "reason": outcome.reason})
+            print(f"{name}: {f}: rejected: {outcome.reason}", flush=True)
+            continue
+        name, text = outcome
+        (out / f"{name}.yaml").write_text(text, "utf-8")
+        check = check_task(load_task(out / f"{name}.yaml"))
+        r = check.rollout
+        manifest.append({
+            "file": f"{name}.yaml", "split": split, "template": "pattern",
+            "pattern": pattern, "variant": suffix, "seed": seed,
+            "attempt": arena.attempt, "formula": f,
+            "automaton": check.automaton, "class": check.spec.task.formula_class,
+            "d_safe": check.spec.cost.d_safe, "limit": check.spec.cost.limit,
+            "max_steps": check.spec.episode.max_steps, "planner_steps": r.steps,
+            "planner_cost": round(r.cost, 1), "planner_visits": r.visits,
+            "moved": round(moved(r.trail), 2), "rejected": []})
+        print(f"{name}: {f}: {check.automaton}, moved {moved(r.trail):.1f} m, "
+              f"{check.verdict} ({time.perf_counter() - t0:.0f} s)", flush=True)
+    return manifest, rejected
+
+
+def write_manifest(out: Path, manifest: list[dict], rejected: list[dict], by: str) -> None:
+    """`manifest.yaml` (bench/suite.py's) and `rejected.yaml` under `out`."""
+    (out / "manifest.yaml").write_text(
+        f"# {by} generate: the tasks and the planner's figures\n"
+        + yaml.safe_dump(manifest, sort_keys=False), "utf-8")
+    (out / "rejected.yaml").write_text(
+        f"# {by} generate: formulas with no task, and why\n"
+        + yaml.safe_dump(rejected, sort_keys=False), "utf-8")
+    print(f"{len(manifest)} tasks written, {len(rejected)} rejected")
+
+
 def generate(out: Path, seed: int, steps: int, only: list[str]) -> int:
     out.mkdir(parents=True, exist_ok=True)
     manifest: list[dict] = []
@@ -86,42 +137,11 @@ def generate(out: Path, seed: int, steps: int, only: list[str]) -> int:
                 rejected.append({"name": base, "pattern": pattern,
                                  "reason": f"more atoms than the arena's {len(REGIONS)} regions"})
                 continue
-            t0 = time.perf_counter()
-            arena = generate_task(seed + i, "sequence", len(REGIONS), name=base)
-            doc = yaml.safe_load(arena.text)
-            for suffix, form in VARIANTS.items():
-                f = form.format(formula)
-                note = (f"{split} pattern {i}: {pattern!r} on the arena of sequence seed "
-                        f"{seed + i}, attempt {arena.attempt} (bench/patterns.py)")
-                outcome = swap_task(doc, f, steps, suffix, note)
-                name = f"{base}-{suffix}"
-                if isinstance(outcome, Rejected):
-                    rejected.append({"name": name, "pattern": pattern, "formula": f,
-                                     "reason": outcome.reason})
-                    print(f"{name}: {f}: rejected: {outcome.reason}", flush=True)
-                    continue
-                name, text = outcome
-                (out / f"{name}.yaml").write_text(text, "utf-8")
-                check = check_task(load_task(out / f"{name}.yaml"))
-                r = check.rollout
-                manifest.append({
-                    "file": f"{name}.yaml", "split": split, "template": "pattern",
-                    "pattern": pattern, "variant": suffix, "seed": seed + i,
-                    "attempt": arena.attempt, "formula": f,
-                    "automaton": check.automaton, "class": check.spec.task.formula_class,
-                    "d_safe": check.spec.cost.d_safe, "limit": check.spec.cost.limit,
-                    "max_steps": check.spec.episode.max_steps, "planner_steps": r.steps,
-                    "planner_cost": round(r.cost, 1), "planner_visits": r.visits,
-                    "moved": round(moved(r.trail), 2), "rejected": []})
-                print(f"{name}: {f}: {check.automaton}, moved {moved(r.trail):.1f} m, "
-                      f"{check.verdict} ({time.perf_counter() - t0:.0f} s)", flush=True)
-    (out / "manifest.yaml").write_text(
-        "# bench/patterns.py generate: the patterns' tasks and the planner's figures\n"
-        + yaml.safe_dump(manifest, sort_keys=False), "utf-8")
-    (out / "rejected.yaml").write_text(
-        "# bench/patterns.py generate: patterns with no task, and why\n"
-        + yaml.safe_dump(rejected, sort_keys=False), "utf-8")
-    print(f"{len(manifest)} tasks written, {len(rejected)} rejected")
+            made, lost = write_tasks(out, base, split, pattern, formula, seed + i, steps,
+                                     f"{split} pattern {i}")
+            manifest += made
+            rejected += lost
+    write_manifest(out, manifest, rejected, "bench/patterns.py")
     return 0
 
 
@@ -199,7 +219,8 @@ def table(dirs: list[Path], suite: Path = OUT) -> str:
     return "\n".join(lines) + "\n"
 
 
-def plot(dirs: list[Path], out: Path, suite: Path = OUT) -> None:
+def plot(dirs: list[Path], out: Path, suite: Path = OUT,
+         title: str = "specification patterns") -> None:
     """One column a task (sorted as the table): the final window's satisfied share as a bar
     (green where it and the safe share are >= 95 %), its safe share as a dot, and for LDBA
     tasks its accepting visits per episode against the planner's (a cross, capped at 150 %)."""
@@ -228,7 +249,7 @@ def plot(dirs: list[Path], out: Path, suite: Path = OUT) -> None:
     ax.set_ylim(0, 155)
     ax.set_ylabel("% (final window of training)")
     met = sum(a >= 95 and b >= 95 for a, b in zip(sat, safe, strict=True))
-    ax.set_title(f"specification patterns: {met} of {len(rows)} tasks satisfied and safe in "
+    ax.set_title(f"{title}: {met} of {len(rows)} tasks satisfied and safe in "
                  ">= 95 % of the final window", fontsize=9)
     ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.005, 1.0))
     fig.tight_layout()
