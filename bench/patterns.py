@@ -271,11 +271,13 @@ def main(argv: list[str] | None = None) -> int:
     tb.add_argument("dirs", type=Path, nargs="+", help="run --out folders (their suite.json)")
     tb.add_argument("--suite", type=Path, default=OUT, help="the tasks' folder (manifest)")
     tb.add_argument("--png", type=Path, help="also draw the tasks' final windows here")
+    tb.add_argument("--title", default="specification patterns", help="the figure's title "
+                    "(before its count)")
     args = ap.parse_args(argv)
     if args.command == "table":
         print(table(args.dirs, args.suite), end="")
         if args.png:
-            plot(args.dirs, args.png, args.suite)
+            plot(args.dirs, args.png, args.suite, args.title)
         return 0
     return generate(args.out, args.seed, args.steps, args.only)
 

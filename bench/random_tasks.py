@@ -6,7 +6,8 @@ looking at them).
     .venv/bin/python bench/random_tasks.py generate            # (re)write bench/suite-random/
     .venv/bin/python bench/suite.py run --suite bench/suite-random --split all --vector sync \
         --shuffle 0 --shard 0/2 --out runs/rnd/s0      # and 1/2 to runs/rnd/s1, at once
-    .venv/bin/python bench/patterns.py table runs/rnd/s0 runs/rnd/s1 --suite bench/suite-random
+    .venv/bin/python bench/patterns.py table runs/rnd/s0 runs/rnd/s1 --suite bench/suite-random \
+        --png docs/random-final-window.png --title "random formulas"
 
 Formula i is drawn by the test suite's generator (`tests/oracle.random_formula`: every
 operator, a leaf with probability 1/4, depth `--depth`) over the atoms a..d from
