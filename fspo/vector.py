@@ -42,7 +42,11 @@ def _worker(conn, env_fns: Sequence[Callable[[], gym.Env]]) -> None:
             elif cmd == "reset":
                 out = envs.reset(**arg)
             elif cmd == "get_attr":
-                out = envs.get_attr(arg)
+                try:
+                    out = envs.get_attr(arg)
+                except AttributeError as e:  # the parent raises it; the worker goes on
+                    conn.send(("missing", str(e)))
+                    continue
             elif cmd == "set_attr":
                 envs.set_attr(*arg)
                 out = None
@@ -126,7 +130,7 @@ class WorkerVectorEnv(gym.vector.VectorEnv):
         self.action_space = batch_space(self.single_action_space, self.num_envs)
 
     def _gather(self) -> list[Any]:
-        out, errors = [], []
+        out, errors, missing = [], [], []
         for i, conn in enumerate(self.conns):
             try:
                 status, value = conn.recv()
@@ -134,10 +138,14 @@ class WorkerVectorEnv(gym.vector.VectorEnv):
                 status, value = "error", f"worker {i} exited (exit code {self.procs[i].exitcode})"
             if status == "error":
                 errors.append(f"env worker {i}:\n{value}")
+            elif status == "missing":  # get_attr of an attribute the envs lack
+                missing.append(value)
             out.append(value)
         if errors:
             self.close(terminate=True)
             raise RuntimeError("\n".join(errors))
+        if missing:  # every worker answered and is alive: the env is still usable
+            raise AttributeError(missing[0])
         return out
 
     def _broadcast(self, cmd: str, args: Sequence[Any]) -> list[Any]:

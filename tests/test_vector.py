@@ -107,3 +107,25 @@ def test_worker_error_is_raised_in_parent(tmp_path: Path) -> None:
         vec.reset()
     assert vec.closed
     vec.close()  # closing twice is harmless
+
+
+def test_a_missing_attribute_is_an_attribute_error_and_the_workers_go_on(tmp_path: Path) -> None:
+    """As SyncVectorEnv: get_attr of what the envs lack (a reward machine task has no epsilon
+    `width`) raises AttributeError, which the trainer reads as "none"; the env still steps."""
+    cfg = TrainConfig(task=short_task(tmp_path), num_envs=2)
+    fns = [lambda i=i: make_env(cfg, i) for i in range(2)]
+    ref = gym.vector.SyncVectorEnv(fns, autoreset_mode=gym.vector.AutoresetMode.SAME_STEP)
+    vec = WorkerVectorEnv(fns, 2)
+    try:
+        with pytest.raises(AttributeError):
+            ref.get_attr("width")
+        vec.reset()
+        with pytest.raises(AttributeError, match="width"):
+            vec.get_attr("width")
+        assert not vec.closed
+        obs = vec.step(np.zeros((2, 2), dtype=np.float32))[0]
+        assert obs.shape == (2, *vec.single_observation_space.shape)
+        assert vec.get_attr("base_seed") == ref.get_attr("base_seed")
+    finally:
+        ref.close()
+        vec.close()
