@@ -208,8 +208,12 @@ class TrainConfig(BaseModel):
         (64, 64), description="hidden layer widths of the networks")
     state_dependent_std: bool = Field(False, description="policy std from the state")
     init_log_std: float = Field(-0.5, description="initial log std of the policy")
+    # 0.01 since stop 36: at mean 0 a fresh policy guesses on half its steps, so nearly every
+    # episode guesses at its start, and where that guess only visits once per round trip the
+    # policy never sees a later one (the patterns' dac-28-r, beem-12-r, beem-06-r; the random
+    # formulas' rnd-035-r: 0-3 % of the planner's visits; README, "The epsilon prior")
     epsilon_move_rate: float | None = Field(
-        None, gt=0, lt=1, description="LDBA tasks with epsilon-moves: the probability of a move "
+        0.01, gt=0, lt=1, description="LDBA tasks with epsilon-moves: the probability of a move "
         "per step under a fresh policy (its epsilon entry's initial mean; fspo.networks."
         "GaussianActor.start_positive_rate); null: mean 0, a move on half the steps")
     # Step 1, reward improvement: "clip" = eq. 7, "kl" = eq. 6.
@@ -673,7 +677,7 @@ RECORDED_BEFORE = {
     "keep": "last", "lambda_anneal": None, "baseline_lambda_anneal": None, "lambda_hold": False,
     "baseline_lambda_hold": False, "lambda_kp": 0.0, "lambda_kd": 0.0, "baseline_lambda_kp": 0.0,
     "baseline_lambda_kd": 0.0, "dead_states_sink": False, "epsilon_lookahead": False,
-    "epsilon_encoding": "share",
+    "epsilon_encoding": "share", "epsilon_move_rate": None,
 }
 
 

@@ -96,9 +96,10 @@ class Trainer:
         except AttributeError:  # not an LDBA product: no epsilon entry
             width = 0
         actor = getattr(self.agent.policy, "actor", None)
-        if not width or not isinstance(actor, GaussianActor):
-            why = "not a Gaussian policy" if width else "no epsilon entry in this task"
-            self.log(f"epsilon_move_rate: {why}: ignored")
+        if not width:  # no epsilon entry in this task (every reward machine): nothing to set
+            return
+        if not isinstance(actor, GaussianActor):
+            self.log("epsilon_move_rate: not a Gaussian policy: ignored")
             return
         # one entry per successor (epsilon_encoding argmax): each > 0 at the rate that makes
         # some entry > 0, a move, at `rate` where a state has all `width` successors

@@ -199,6 +199,11 @@ def test_a_recorded_config_without_new_fields_reads_back_as_trained() -> None:
     del old["epsilon_encoding"], old["epsilon_lookahead"]
     cfg = config_from_record(old)
     assert (cfg.epsilon_encoding, cfg.epsilon_lookahead) == ("share", False)
+    # and one from before the epsilon prior started its entries at mean 0
+    old = TrainConfig().to_dict()
+    del old["epsilon_move_rate"]
+    assert config_from_record(old).epsilon_move_rate is None
+    assert TrainConfig().epsilon_move_rate == 0.01
     # and one from before baseline_lambda_hold whose algorithm has no lambda held its pi_B's
     old = {**TrainConfig().to_dict(), "lambda_hold": True}
     del old["baseline_lambda_hold"]

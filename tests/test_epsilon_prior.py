@@ -52,17 +52,23 @@ def test_the_trainer_sets_it_only_where_the_task_has_epsilon_moves(tmp_path: Pat
     assert float(bias[0]) == float(bias[1]) == 0.0
     assert any("epsilon entry's mean starts at -0.998" in ln for ln in lines)
     tr.envs.close()
-    # without the option the same task starts at mean 0, a move on half the steps
-    tr = Trainer(_config(eps_task), tmp_path / "b", log=lambda s: None)
+    # null: the same task starts at mean 0, a move on half the steps
+    tr = Trainer(_config(eps_task, epsilon_move_rate=None), tmp_path / "b", log=lambda s: None)
     assert np.allclose(tr.policy.actor.mean_net[-1].bias.detach().numpy(), 0.0)
     tr.envs.close()
-    # patrol's LDBA has no epsilon-moves: no entry to set, and the log says so
+    # the default, 0.01: Phi^-1(0.01) = -2.3263 (a normal table), times the std e^-0.5
+    assert TrainConfig.model_fields["epsilon_move_rate"].default == 0.01
+    tr = Trainer(_config(eps_task), tmp_path / "d", log=lambda s: None)
+    assert float(tr.policy.actor.mean_net[-1].bias[2]) == pytest.approx(
+        math.exp(-0.5) * -2.3263, abs=1e-3)
+    tr.envs.close()
+    # patrol's LDBA has no epsilon-moves: no entry to set, and nothing to say about it
     lines = []
     tr = Trainer(_config(ROOT / "tasks" / "patrol.yaml", epsilon_move_rate=0.05),
                  tmp_path / "c", log=lines.append)
     assert tr.act_dim == 2
     assert np.allclose(tr.policy.actor.mean_net[-1].bias.detach().numpy(), 0.0)
-    assert any("no epsilon entry in this task: ignored" in ln for ln in lines)
+    assert not any("epsilon_move_rate" in ln for ln in lines)
     tr.envs.close()
 
 
