@@ -4,6 +4,7 @@ bench/patterns.py are formulas people write, and the defaults of the last stops 
 looking at them).
 
     .venv/bin/python bench/random_tasks.py generate            # (re)write bench/suite-random/
+    .venv/bin/python bench/random_tasks.py generate --seed 12000 --out bench/suite-random2
     .venv/bin/python bench/suite.py run --suite bench/suite-random --split all --vector sync \
         --shuffle 0 --shard 0/2 --out runs/rnd/s0      # and 1/2 to runs/rnd/s1, at once
     .venv/bin/python bench/patterns.py table runs/rnd/s0 runs/rnd/s1 --suite bench/suite-random \

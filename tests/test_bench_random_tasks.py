@@ -13,6 +13,7 @@ from bench_scripts import load
 from oracle import random_formula
 
 SHIPPED = Path(__file__).resolve().parents[1] / "bench" / "suite-random"
+HOLDOUT = SHIPPED.with_name("suite-random2")  # drawn after the defaults were chosen on SHIPPED
 
 
 def test_the_filter_keeps_formulas_of_two_atoms_that_some_word_satisfies_and_some_violates(
@@ -26,15 +27,17 @@ def test_the_filter_keeps_formulas_of_two_atoms_that_some_word_satisfies_and_som
     assert rnd.nontrivial("F G a | G F b") is None
 
 
-def test_the_manifest_is_the_draw_of_its_seed_replayed() -> None:
+@pytest.mark.parametrize(("suite", "seed"), [(SHIPPED, 11000), (HOLDOUT, 12000)],
+                         ids=["suite-random", "suite-random2"])
+def test_the_manifest_is_the_draw_of_its_seed_replayed(suite: Path, seed: int) -> None:
     """Formula i of the manifest and of rejected.yaml is the i-th draw of the test suite's
-    generator from random.Random(SEED) (a repeated draw gets no number's entry)."""
+    generator from random.Random(seed) (a repeated draw gets no number's entry)."""
     rnd = load("random_tasks")
-    manifest = yaml.safe_load((SHIPPED / "manifest.yaml").read_text("utf-8"))
-    rejected = yaml.safe_load((SHIPPED / "rejected.yaml").read_text("utf-8"))
+    manifest = yaml.safe_load((suite / "manifest.yaml").read_text("utf-8"))
+    rejected = yaml.safe_load((suite / "rejected.yaml").read_text("utf-8"))
     written = {m["file"][:-5] for m in manifest}
-    assert written == {p.stem for p in SHIPPED.glob("rnd-*.yaml")}
-    rng = random.Random(rnd.SEED)
+    assert written == {p.stem for p in suite.glob("rnd-*.yaml")}
+    rng = random.Random(seed)
     last = max(int(n.split("-")[1]) for n in written | {r["name"] for r in rejected})
     draws = [str(random_formula(rng, 3, rnd.ATOMS)) for _ in range(last + 1)]
     told = {r["name"]: r for r in rejected}
@@ -59,7 +62,7 @@ def test_the_manifest_is_the_draw_of_its_seed_replayed() -> None:
     assert with_task == 20  # the script's default --n
     for m in manifest:
         assert m["moved"] >= rnd.MIN_MOVED
-        assert m["seed"] == rnd.SEED + int(m["file"].split("-")[1])
+        assert m["seed"] == seed + int(m["file"].split("-")[1])
 
 
 @pytest.mark.slow
