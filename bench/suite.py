@@ -136,7 +136,13 @@ def _evaluate(out: Path, episodes: int = 50) -> dict:
     target = out / "policy.pt" if (out / "policy.pt").exists() else out / "checkpoint.pt"
     if not target.exists():
         return {"eval_completion": None, "eval_safety": None, "eval_cost": None}
-    res = evaluate_run(target, episodes, 0)
+    try:
+        res = evaluate_run(target, episodes, 0)
+    except Exception as exc:  # one task's failed evaluation is its row's, not the suite's end
+        error = f"{type(exc).__name__}: {exc}"
+        print(f"{out.name}: fspo eval failed: {error}", file=sys.stderr, flush=True)
+        return {"eval_completion": None, "eval_safety": None, "eval_cost": None,
+                "eval_error": error}
     return {"eval_completion": res.completion_rate, "eval_safety": res.safety_rate,
             "eval_cost": res.mean_cost, "eval_episodes": res.episodes,
             "evaluated": target.name}
@@ -244,6 +250,12 @@ def run(args: argparse.Namespace) -> int:
     names = selected(manifest, args.split, args.tasks, args.limit, args.shuffle, args.shard)
     out = Path(args.out)
     rows = []
+    if args.resume and (out / "suite.json").exists():  # the rows of the tasks already trained
+        rows = json.loads((out / "suite.json").read_text())
+        done = {r["task"] for r in rows}
+        print(f"resume: {len(done & set(names))} of {len(names)} tasks already in "
+              f"{out / 'suite.json'}", flush=True)
+        names = [n for n in names if n not in done]
     for name in names:
         stamp = time.strftime("%Y%m%d-%H%M%S")
         row = train_one(args.suite / f"{name}.yaml", out / f"{name}-{stamp}", args.vector,
@@ -283,6 +295,8 @@ def main(argv: list[str] | None = None) -> int:
     tr.add_argument("--budget", type=float, default=BUDGET_S,
                     help="seconds per training before it is killed (the issue's 15 minutes)")
     tr.add_argument("--out", default="runs/suite")
+    tr.add_argument("--resume", action="store_true", help="keep the rows of OUT/suite.json and "
+                    "train only the tasks it lacks (a suite run that was stopped)")
     tr.add_argument("--extra", nargs=argparse.REMAINDER, default=[],
                     help="more `fspo train` arguments for every run (last on the line)")
     tb = sub.add_parser("table", help="write the table again from a run's suite.json")

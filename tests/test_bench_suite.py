@@ -65,3 +65,50 @@ def test_the_selection_shuffles_by_seed_and_shards_without_overlap() -> None:
     halves = [suite.selected(manifest, "all", [], 0, 5, f"{i}/2") for i in (0, 1)]
     assert halves[0] == order[0::2] and halves[1] == order[1::2]
     assert suite.selected(manifest, "all", [], 2, 5, "1/2") == order[1:4:2]
+
+
+def test_resume_keeps_the_rows_trained_and_trains_the_rest(tmp_path, monkeypatch) -> None:
+    suite = load("suite")
+    folder = tmp_path / "suite-x"
+    folder.mkdir()
+    (folder / "manifest.yaml").write_text(
+        "".join(f"- file: {t}.yaml\n  split: x\n  limit: 100.0\n" for t in ("a-0", "a-1", "b-0")))
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "suite.json").write_text(json.dumps([ROWS[0]]))  # a-0, from the run that stopped
+    trained = []
+
+    def fake_train(task, run_dir, vector, budget, extra):
+        trained.append(task.stem)
+        return row(task.stem, 1.0, 1.0, 1.0, 50.0)
+
+    monkeypatch.setattr(suite, "train_one", fake_train)
+    assert suite.main(["run", "--suite", str(folder), "--split", "all", "--out", str(out),
+                       "--resume"]) == 0
+    assert trained == ["a-1", "b-0"]
+    rows = json.loads((out / "suite.json").read_text())
+    assert [r["task"] for r in rows] == ["a-0", "a-1", "b-0"]
+    assert rows[0] == ROWS[0]  # kept as it was, eval safety 100 %
+    trained.clear()
+    assert suite.main(["run", "--suite", str(folder), "--split", "all", "--out", str(out)]) == 0
+    assert trained == ["a-0", "a-1", "b-0"]  # without --resume: every task again
+
+
+def test_a_failed_evaluation_is_the_tasks_row_not_the_suites_end(tmp_path, monkeypatch,
+                                                                 capsys) -> None:
+    import fspo.evaluate
+    from fspo.config import ConfigError
+
+    suite = load("suite")
+    (tmp_path / "policy.pt").write_bytes(b"not read")
+
+    def refuse(target, episodes, seed):
+        raise ConfigError(f"{target}: proj_cost_floor: unknown key")
+
+    monkeypatch.setattr(fspo.evaluate, "evaluate_run", refuse)
+    got = suite._evaluate(tmp_path)
+    assert got["eval_completion"] is None and got["eval_safety"] is None
+    policy = tmp_path / "policy.pt"
+    assert got["eval_error"] == f"ConfigError: {policy}: proj_cost_floor: unknown key"
+    assert "fspo eval failed" in capsys.readouterr().err
+    assert not suite.meets_eval({**row("t", 1.0, 1.0, 1.0, 50.0), **got})
