@@ -603,8 +603,14 @@ class TrainConfig(BaseModel):
         return self.num_steps * self.num_envs
 
     def replace(self, **changes: Any) -> TrainConfig:
-        """A copy with `changes`, validated like a new config (ConfigError if invalid)."""
-        return TrainConfig(**{**dict(self), **changes})
+        """A copy with `changes`, validated like a new config (ConfigError if invalid). The
+        fields set stay those set here and in `changes` (explicit()): a default stays one."""
+        return TrainConfig(**{**self.explicit(), **changes})
+
+    def explicit(self) -> dict[str, Any]:
+        """The fields given a value (by a file, a flag, --set or replace), not left to their
+        default: what resolve_cost_limit may not change (shaping_gamma on an LDBA task)."""
+        return {k: getattr(self, k) for k in self.model_fields_set}
 
     def to_dict(self) -> dict[str, Any]:
         """The fields as plain YAML-safe values (`hidden` as a list), in declaration order."""
@@ -634,7 +640,7 @@ def _from_document(doc: Document, base: TrainConfig | None) -> TrainConfig:
     if bad_keys:
         raise ConfigError(doc.report(bad_keys), bad_keys)
     try:
-        return TrainConfig(**{**dict(base or TrainConfig()), **doc.data})
+        return TrainConfig(**{**(base.explicit() if base is not None else {}), **doc.data})
     except ConfigError as exc:
         raise ConfigError(doc.report(exc.problems), exc.problems) from None
 

@@ -221,3 +221,40 @@ def test_lambda_anneal_and_hold_are_for_the_runs_own_ppo_lagrangian(algo, refuse
         assert TrainConfig(algo=algo, lambda_hold=True).lambda_hold
     with pytest.raises(ConfigError, match="lambda_anneal"):
         TrainConfig(algo=algo, lambda_anneal=1.5)  # a share of the phase
+
+
+def test_the_command_lines_config_leaves_an_ldba_tasks_shaping_to_the_learners_gamma(tmp_path):
+    """`fspo train TASK` builds its config through with_overrides (the task is a change): the
+    rule above must see that shaping_gamma was not given. Before this was kept, every LDBA task
+    trained from the command line shaped with 0.999 (the configs the runs recorded say so)."""
+    import argparse
+    from pathlib import Path
+
+    from cli.train import FIELD_FLAGS, _config
+    from fspo.config import resolve_cost_limit
+
+    patrol = str(Path(__file__).resolve().parents[1] / "tasks" / "patrol.yaml")
+
+    def config(*settings: str, config: str | None = None) -> TrainConfig:
+        args = argparse.Namespace(task=patrol, config=config, settings=list(settings),
+                                  **{name: None for name in FIELD_FLAGS.values()})
+        return resolve_cost_limit(_config(args))
+
+    assert config().arena_options().shaping_gamma == 0.99  # gamma's default
+    assert config("gamma=0.95").arena_options().shaping_gamma == 0.95
+    assert config("shaping_gamma=0.999").arena_options().shaping_gamma == 0.999
+    told = tmp_path / "told.yaml"
+    told.write_text("shaping_gamma: 0.999\nlr: 0.001\n")
+    assert config(config=str(told)).arena_options().shaping_gamma == 0.999
+    silent = tmp_path / "silent.yaml"
+    silent.write_text("lr: 0.001\n")
+    assert config(config=str(silent)).arena_options().shaping_gamma == 0.99
+
+
+def test_replace_and_overrides_keep_which_fields_were_given():
+    base = TrainConfig(lr=1e-3)
+    assert base.model_fields_set == {"lr"}
+    assert base.replace(gamma=0.9).model_fields_set == {"lr", "gamma"}
+    over = with_overrides(base, {"seed": 3}, {"seed": "--seed"})
+    assert over.model_fields_set == {"lr", "seed"} and over.lr == 1e-3 and over.seed == 3
+    assert over.replace(seed=4) == TrainConfig(lr=1e-3, seed=4)  # same values as built anew
