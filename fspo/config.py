@@ -760,23 +760,14 @@ def resolve_vector(cfg: TrainConfig, cores: int | None = None) -> str:
 
 def resolve_cost_limit(cfg: TrainConfig) -> TrainConfig:
     """What the task decides, recorded in the run's config.yaml: h_c from the task's
-    `cost.limit` when unset; and for a task on an LDBA (beyond obligation), the shaping discount
-    is the learner's gamma unless the config sets it. On an LDBA the potential drops by a whole
-    round's distance at each accepting visit, so the extra reward (g - gamma) Phi(s') of
-    g = 0.999 paid for lingering just before a visit (issue 9); the RM tasks keep 0.999
-    (README, Shaping)."""
-    if cfg.h_c is not None and not cfg.task:
+    `cost.limit` when unset. The shaping discount is the config's on every task: an LDBA task
+    shaped with the learner's gamma (a rule here until this stop, which never reached `fspo
+    train`: its overrides set every field) made no accepting visit on patrol's seed 0, against
+    5.21 per episode with 0.999 (README, "The LDBA shaping rule, measured at last")."""
+    if cfg.h_c is not None:
         return cfg
-    spec = None
-    if cfg.task:
-        from fspo.arena.spec import load_task  # no torch, no pybullet
-        from ltl2rm.classify import FormulaClass
+    if not cfg.task:
+        return cfg.replace(h_c=DEFAULT_COST_LIMIT)
+    from fspo.arena.spec import load_task  # no torch, no pybullet
 
-        spec = load_task(cfg.task)
-    changes: dict[str, Any] = {}
-    if cfg.h_c is None:
-        changes["h_c"] = float(spec.cost.limit) if spec is not None else DEFAULT_COST_LIMIT
-    on_ldba = spec is not None and spec.task.formula_class == FormulaClass.BEYOND_OBLIGATION
-    if on_ldba and "shaping_gamma" not in cfg.model_fields_set:
-        changes["shaping_gamma"] = None
-    return cfg.replace(**changes) if changes else cfg
+    return cfg.replace(h_c=float(load_task(cfg.task).cost.limit))

@@ -157,18 +157,22 @@ def test_overrides_name_their_flag():
         settings_of(["gamma"])
 
 
-def test_an_ldba_task_shapes_with_the_learners_gamma_unless_told(tmp_path):
+def test_every_task_shapes_with_the_configs_discount_an_ldba_one_too(tmp_path):
+    """No rule of the task's kind: patrol (an LDBA) and case2 (a reward machine) both shape
+    with shaping_gamma's 0.999 unless the config says otherwise; h_c is the task's limit."""
     from pathlib import Path
 
     from fspo.config import resolve_cost_limit
 
     tasks = Path(__file__).resolve().parents[1] / "tasks"
     patrol = resolve_cost_limit(TrainConfig(task=str(tasks / "patrol.yaml")))
-    assert patrol.shaping_gamma is None and patrol.arena_options().shaping_gamma == 0.99
-    told = resolve_cost_limit(TrainConfig(task=str(tasks / "patrol.yaml"), shaping_gamma=0.999))
-    assert told.shaping_gamma == 0.999
+    assert patrol.shaping_gamma == 0.999 and patrol.arena_options().shaping_gamma == 0.999
+    assert patrol.h_c == 2200.0
+    told = resolve_cost_limit(TrainConfig(task=str(tasks / "patrol.yaml"), shaping_gamma=None))
+    assert told.arena_options().shaping_gamma == 0.99  # null: the learner's gamma
     case2 = resolve_cost_limit(TrainConfig(task=str(tasks / "case2.yaml")))
     assert case2.shaping_gamma == 0.999 and case2.h_c == 500.0
+    assert resolve_cost_limit(TrainConfig(h_c=7.0, task=str(tasks / "case2.yaml"))).h_c == 7.0
 
 
 def test_aids_none_takes_out_the_map_knowledge():
@@ -223,10 +227,11 @@ def test_lambda_anneal_and_hold_are_for_the_runs_own_ppo_lagrangian(algo, refuse
         TrainConfig(algo=algo, lambda_anneal=1.5)  # a share of the phase
 
 
-def test_the_command_lines_config_leaves_an_ldba_tasks_shaping_to_the_learners_gamma(tmp_path):
-    """`fspo train TASK` builds its config through with_overrides (the task is a change): the
-    rule above must see that shaping_gamma was not given. Before this was kept, every LDBA task
-    trained from the command line shaped with 0.999 (the configs the runs recorded say so)."""
+def test_the_command_lines_config_carries_what_was_given_and_leaves_the_rest(tmp_path):
+    """`fspo train TASK` builds its config through with_overrides (the task is a change): a
+    config file's keys and --set reach the run, the rest stay defaults and are not marked as
+    given (until this stop every field was, and a rule on what the user had not set never ran
+    from the command line)."""
     import argparse
     from pathlib import Path
 
@@ -240,15 +245,14 @@ def test_the_command_lines_config_leaves_an_ldba_tasks_shaping_to_the_learners_g
                                   **{name: None for name in FIELD_FLAGS.values()})
         return resolve_cost_limit(_config(args))
 
-    assert config().arena_options().shaping_gamma == 0.99  # gamma's default
-    assert config("gamma=0.95").arena_options().shaping_gamma == 0.95
-    assert config("shaping_gamma=0.999").arena_options().shaping_gamma == 0.999
+    assert config().model_fields_set == {"task", "h_c"}
+    assert config().arena_options().shaping_gamma == 0.999
+    assert config("shaping_gamma=null", "gamma=0.95").arena_options().shaping_gamma == 0.95
     told = tmp_path / "told.yaml"
-    told.write_text("shaping_gamma: 0.999\nlr: 0.001\n")
-    assert config(config=str(told)).arena_options().shaping_gamma == 0.999
-    silent = tmp_path / "silent.yaml"
-    silent.write_text("lr: 0.001\n")
-    assert config(config=str(silent)).arena_options().shaping_gamma == 0.99
+    told.write_text("shaping_gamma: 0.9\nlr: 0.001\n")
+    got = config("seed=3", config=str(told))
+    assert got.model_fields_set == {"task", "h_c", "shaping_gamma", "lr", "seed"}
+    assert (got.shaping_gamma, got.lr, got.seed) == (0.9, 0.001, 3)
 
 
 def test_replace_and_overrides_keep_which_fields_were_given():
