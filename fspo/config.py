@@ -270,17 +270,6 @@ class TrainConfig(BaseModel):
     proj_cost_cut: Share | None = Field(0.25, description="share of the excess J_C - h_C that "
                                         "step 3 aims to remove in one update (null: all of it, "
                                         "C-hat aims at h_C as in eq. 17)")
-    # A least step for the cut (issue 9): a share of the excess never reaches h_C. Where step 1
-    # adds delta to J_C each update and step 3 removes cut (J_C - h_C), J_C settles at
-    # h_C + delta / cut, four times step 1's drift over the limit at 0.25 (suite-random:
-    # rnd-013-w's J_C 1,007-1,021 against 970 over its last 15 updates, rnd-002-r 913-946
-    # against 900). With a floor f, each update aims at least f h_C below J_C, so an excess
-    # under f h_C / cut is asked of one update whole, as eq. 17 asks; far over the limit the
-    # cut is unchanged. Off: measured below the README's "A least step for the cut"
-    proj_cost_floor: Share | None = Field(None, description="with proj_cost_cut, the least "
-                                          "share of h_C step 3 aims to remove in one update "
-                                          "(all the excess where it is smaller); null: the "
-                                          "cut's share alone")
     # When step 3 runs (issue 9): under the hinge it skips the projection where C-hat, eq.
     # 17's first-order prediction for the policy step 1 made, is <= 0. That prediction
     # multiplies E[ratio A^C] by 1/(1 - gamma) = 100, so the critics' error decides it: new
@@ -542,15 +531,6 @@ class TrainConfig(BaseModel):
                              "keep: last")
         return keep
 
-    @field_validator("proj_cost_floor")
-    @classmethod
-    def _floors_a_cut(cls, floor: float | None, info: ValidationInfo) -> float | None:
-        if floor is not None and info.data.get("proj_cost_cut", 0.0) is None:
-            raise ValueError("proj_cost_floor is the least step of proj_cost_cut, and with "
-                             "proj_cost_cut null step 3 already aims at h_C: set proj_cost_cut "
-                             "or leave proj_cost_floor null")
-        return floor
-
     @field_validator("lambda_anneal", "lambda_hold", "lambda_kp", "lambda_kd")
     @classmethod
     def _for_ppo_lagrangian(cls, value: float | bool | None,
@@ -699,11 +679,11 @@ def settings_of(items: Iterable[str]) -> tuple[dict[str, Any], dict[str, str]]:
 # shape, same shaping), not with today's defaults.
 RECORDED_BEFORE = {
     "distance": "euclidean", "guide": False, "violation_clip": 0.0, "projection_hinge": False,
-    "proj_keep_reward": False, "proj_cost_cut": None, "proj_cost_floor": None, "j_episodes": None,
-    "baseline_keep": "last", "keep": "last", "lambda_anneal": None, "baseline_lambda_anneal": None,
-    "lambda_hold": False, "baseline_lambda_hold": False, "lambda_kp": 0.0, "lambda_kd": 0.0,
-    "baseline_lambda_kp": 0.0, "baseline_lambda_kd": 0.0, "dead_states_sink": False,
-    "epsilon_lookahead": False, "epsilon_encoding": "share", "epsilon_move_rate": None,
+    "proj_keep_reward": False, "proj_cost_cut": None, "j_episodes": None, "baseline_keep": "last",
+    "keep": "last", "lambda_anneal": None, "baseline_lambda_anneal": None, "lambda_hold": False,
+    "baseline_lambda_hold": False, "lambda_kp": 0.0, "lambda_kd": 0.0, "baseline_lambda_kp": 0.0,
+    "baseline_lambda_kd": 0.0, "dead_states_sink": False, "epsilon_lookahead": False,
+    "epsilon_encoding": "share", "epsilon_move_rate": None,
 }
 
 

@@ -76,17 +76,12 @@ def divergence_surrogate(batch: Batch, pi_b: tuple[torch.Tensor, torch.Tensor],
     return d_hat
 
 
-def step_limit(j_c: float, h_c: float, cut: float | None, floor: float | None = None) -> float:
+def step_limit(j_c: float, h_c: float, cut: float | None) -> float:
     """The limit step 3's C-hat aims at in this update: h_C, or with a share `cut` of the
-    excess, J_C - cut (J_C - h_C) while J_C > h_C (TrainConfig.proj_cost_cut); with `floor`,
-    the aim is at least floor h_C below J_C, and h_C itself where the excess is smaller
-    (TrainConfig.proj_cost_floor)."""
+    excess, J_C - cut (J_C - h_C) while J_C > h_C (TrainConfig.proj_cost_cut)."""
     if cut is None or j_c <= h_c:
         return h_c
-    removed = cut * (j_c - h_c)
-    if floor is not None:
-        removed = max(removed, floor * h_c)
-    return max(h_c, j_c - removed)
+    return j_c - cut * (j_c - h_c)
 
 
 def fspo_update(agent: FSPOAgent, batch: Batch) -> dict[str, float]:
@@ -109,7 +104,7 @@ def fspo_update(agent: FSPOAgent, batch: Batch) -> dict[str, float]:
         agent.nu.update(relative_violation(agent.j_d, cfg.h_d, cfg.violation_clip), 0.0)  # line 7
     if variant.projects_cost:  # line 8 -> theta_{k+1}
         s_c = agent.scalers[1].scale
-        h_step = step_limit(agent.j_c, agent.h_c, cfg.proj_cost_cut, cfg.proj_cost_floor)
+        h_step = step_limit(agent.j_c, agent.h_c, cfg.proj_cost_cut)
         c_hat = cost_surrogate(batch, agent.j_c / s_c, cfg.eta / s_c, h_step / s_c, cfg.gamma,
                                cfg.surrogate_centred)
         keep = reward_surrogate(batch) if cfg.proj_keep_reward else None
