@@ -589,7 +589,7 @@ class TrainConfig(BaseModel):
 
     def explicit(self) -> dict[str, Any]:
         """The fields given a value (by a file, a flag, --set or replace), not left to their
-        default: what resolve_cost_limit may not change (shaping_gamma on an LDBA task)."""
+        default: what a rule on the fields the user left unset must not touch."""
         return {k: getattr(self, k) for k in self.model_fields_set}
 
     def to_dict(self) -> dict[str, Any]:
