@@ -583,14 +583,10 @@ class TrainConfig(BaseModel):
         return self.num_steps * self.num_envs
 
     def replace(self, **changes: Any) -> TrainConfig:
-        """A copy with `changes`, validated like a new config (ConfigError if invalid). The
-        fields set stay those set here and in `changes` (explicit()): a default stays one."""
-        return TrainConfig(**{**self.explicit(), **changes})
-
-    def explicit(self) -> dict[str, Any]:
-        """The fields given a value (by a file, a flag, --set or replace), not left to their
-        default: what a rule on the fields the user left unset must not touch."""
-        return {k: getattr(self, k) for k in self.model_fields_set}
+        """A copy with `changes`, validated like a new config (ConfigError if invalid). Only
+        the fields given a value (here or in `changes`) are passed on, so a default stays one
+        (`model_fields_set`)."""
+        return TrainConfig(**{**self.model_dump(exclude_unset=True), **changes})
 
     def to_dict(self) -> dict[str, Any]:
         """The fields as plain YAML-safe values (`hidden` as a list), in declaration order."""
@@ -620,7 +616,8 @@ def _from_document(doc: Document, base: TrainConfig | None) -> TrainConfig:
     if bad_keys:
         raise ConfigError(doc.report(bad_keys), bad_keys)
     try:
-        return TrainConfig(**{**(base.explicit() if base is not None else {}), **doc.data})
+        given = base.model_dump(exclude_unset=True) if base is not None else {}
+        return TrainConfig(**{**given, **doc.data})
     except ConfigError as exc:
         raise ConfigError(doc.report(exc.problems), exc.problems) from None
 
