@@ -18,7 +18,8 @@ from typing import Annotated, Any, Literal, get_args
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, ValidationInfo, field_validator
 
-from fspo.arena.options import ArenaOptions, Distance, EpsilonEncoding, RmPotential, Shaping
+from fspo.arena.options import (ArenaOptions, Distance, EpsilonEncoding, FailurePotential,
+                                RmPotential, Shaping)
 from fspo.validation import (
     Document,
     FileError,
@@ -142,6 +143,9 @@ class TrainConfig(BaseModel):
     # target); g close to 1 keeps that bias small.
     shaping_gamma: Discount | None = Field(
         _ARENA.shaping_gamma, description="discount of the shaping term (null: gamma)")
+    failure_potential: FailurePotential = Field(
+        _ARENA.failure_potential, description="the shaping on a step that ends the episode "
+        "short of the goal: kept (no shaping on it) or zero (Phi = 0 there, as at the goal)")
     seed: Whole = Field(0, description="random seed")
     total_steps: Steps = Field(100_000, description="env steps of the main run (baseline not "
                                "included; rounded up to whole rollouts)")
@@ -567,6 +571,7 @@ class TrainConfig(BaseModel):
         shaping_gamma = self.gamma if self.shaping_gamma is None else self.shaping_gamma
         mapped = self.aids == "map"
         return ArenaOptions(shaping=self.shaping, shaping_gamma=shaping_gamma,
+                            failure_potential=self.failure_potential,
                             distance_weight=self.distance_weight,
                             distance=self.distance if mapped else "euclidean",
                             rm_potential=self.rm_potential, stage_weight=self.stage_weight,

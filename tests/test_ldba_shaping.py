@@ -68,13 +68,14 @@ def test_an_epsilon_successor_s_legs_count_for_its_source() -> None:
     assert p.accepting == {target}
 
 
-def shaped_line(**env_kw) -> gym.Env:
+def shaped_line(failure_potential: str = "kept", **env_kw) -> gym.Env:
     ldba = to_ldba(FORMULA)
     p = ldba_progress(ldba, LINE_SETS, ["a", "b", "h"])
     potential = Potential(ldba_stages(p, SW), EuclideanToGo(p.targets, AREAS), K, SCALE,
                           zero_at=p.accepting)
     env = LDBAProductWrapper(LineEnv(REGIONS, **env_kw), ldba)
-    return PotentialShaping(env, potential, G, state_key="ldba_state")
+    return PotentialShaping(env, potential, G, state_key="ldba_state", goal_ends=False,
+                            failure_potential=failure_potential)
 
 
 def phi_by_hand(ldba, q: int, x: float) -> float:
@@ -110,9 +111,24 @@ def test_ldba_shaping_by_hand_on_a_line() -> None:
         pytest.approx(-40 - 2.5 * x) for x in (0.35, 0.25, 0.15)]
 
 
+@pytest.mark.parametrize("failure_potential", ["kept", "zero"])
+def test_the_step_into_the_sink_cashes_nothing_in(failure_potential: str) -> None:
+    """From x = 1.3 to the right, h at x = 1.5 sends q0 to the rejecting sink: with "kept"
+    that step pays no shaping; with "zero" it paid -Phi(q0, 1.4) = 40 + 2.5 (1.4 - 0.55) =
+    42.125, more than any step toward a earns (about 4 to 6 here)."""
+    env = shaped_line(failure_potential=failure_potential, start=1.3)
+    env.reset(seed=0)
+    first = env.step(np.ones(1, np.float32))
+    assert first[4]["shaping"] == pytest.approx(G * -42.125 + 41.875)
+    _, r, terminated, _, info = env.step(np.ones(1, np.float32))
+    assert terminated and info["violation"] and r == info["rm_reward"] + info["shaping"]
+    assert info["shaping"] == (pytest.approx(42.125) if failure_potential == "zero" else 0.0)
+
+
 def test_ldba_shaping_telescopes_on_random_episodes() -> None:
-    """sum_t g^t F_t = g^T Phi(s_T) - Phi(s_0), Phi(s_T) = 0 where the rejecting sink (h)
-    ended the episode, by hand where the time limit did; both ends and visits occur."""
+    """sum_t g^t F_t = g^T Phi(s_T) - Phi(s_0) where the time limit ended the episode (Phi by
+    hand), and g^(T-1) Phi(s_(T-1)) - Phi(s_0) where the rejecting sink (h) did, its step
+    paying nothing; both ends and visits occur."""
     rng = np.random.default_rng(0)
     env = shaped_line(max_steps=30)
     ldba = env.get_wrapper_attr("ldba")
@@ -124,15 +140,18 @@ def test_ldba_shaping_telescopes_on_random_episodes() -> None:
         total, t = 0.0, 0
         while True:
             action = rng.uniform(-0.6, 1.0, 1).astype(np.float32)
-            _, _, terminated, truncated, info = env.step(action)
-            total += G**t * info["shaping"]
+            _, _, terminated, truncated, step_info = env.step(action)
+            total += G**t * step_info["shaping"]
             t += 1
             if terminated or truncated:
                 break
-        phi_t = 0.0 if terminated else phi_by_hand(ldba, info["ldba_state"], info["position"][0])
-        assert total == pytest.approx(G**t * phi_t - phi0)
+            info = step_info
+        # the sink: the sum stops at the state the last step left
+        end, n = (info, t - 1) if terminated else (step_info, t)
+        expected = G**n * phi_by_hand(ldba, end["ldba_state"], end["position"][0])
+        assert total == pytest.approx(expected - phi0)
         ends.add("sink" if terminated else "limit")
-        visits += info["accepting_visits"]
+        visits += step_info["accepting_visits"]
     assert ends == {"sink", "limit"} and visits > 0
 
 

@@ -30,11 +30,12 @@ G, K, SCALE, SW = 0.9, 5.0, 2.0, 20.0
 RIGHT = np.ones(1, np.float32)
 
 
-def shaped_line(gamma: float = G, **env_kw) -> gym.Env:
+def shaped_line(gamma: float = G, failure_potential: str = "kept", **env_kw) -> gym.Env:
     rm = two_stage_rm()
     targets = progress_targets(rm, [0, 1, 2])  # the line's letters: {}, {a}, {b}
     potential = Potential(stages_left(rm, SW), EuclideanToGo(targets, AREAS), K, SCALE)
-    return PotentialShaping(RewardMachineWrapper(LineEnv(REGIONS, **env_kw), rm), potential, gamma)
+    return PotentialShaping(RewardMachineWrapper(LineEnv(REGIONS, **env_kw), rm), potential, gamma,
+                            failure_potential=failure_potential)
 
 
 def phi_by_hand(q: int, x: float) -> float:
@@ -62,6 +63,28 @@ def test_shaping_by_hand_on_a_line() -> None:
     # the reward is the RM's plus F; rm_reward stays the RM's
     assert [r for _, r, *_ in steps] == [i["rm_reward"] + i["shaping"] for *_, i in steps]
     assert [i["rm_reward"] for *_, i in steps] == [-1.0] * 4 + [5.0] + [-1.0] * 4 + [10.0]
+
+
+@pytest.mark.parametrize("failure_potential", ["kept", "zero"])
+def test_an_end_short_of_the_goal_cashes_nothing_in(failure_potential: str) -> None:
+    """From x = 0.7 to the right, b comes before a: the RM's violation at x = 1.0. From x =
+    -4.85 to the left, the env's own end (the wall at -5, a collision say) at x = -5.05. With
+    "kept" neither step pays shaping; with "zero" each pays -Phi(q0, x) of the state it left:
+    40 + 2.5 (0.9 - 0.55) = 40.875 and 40 + 2.5 (0.45 + 4.95) = 53.5."""
+    zero = failure_potential == "zero"
+    env = shaped_line(failure_potential=failure_potential, start=0.7)
+    env.reset(seed=0)
+    steps = [env.step(RIGHT) for _ in range(3)]
+    f = [i["shaping"] for *_, i in steps]
+    assert f[1] == pytest.approx(G * -40.875 + 40.625)  # x 0.8 -> 0.9, still on the way
+    _, r, terminated, _, info = steps[2]
+    assert terminated and info["violation"] and not info["is_success"]
+    assert f[2] == (pytest.approx(40.875) if zero else 0.0) and r == info["rm_reward"] + f[2]
+    env = shaped_line(failure_potential=failure_potential, start=-4.85)
+    env.reset(seed=0)
+    steps = [env.step(-RIGHT) for _ in range(2)]
+    assert steps[1][2] and not steps[1][4]["violation"] and not steps[1][4]["is_success"]
+    assert steps[1][4]["shaping"] == (pytest.approx(53.5) if zero else 0.0)
 
 
 def test_shaping_telescopes_on_random_episodes() -> None:

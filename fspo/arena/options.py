@@ -20,10 +20,12 @@ Shaping = Literal["none", "rm", "rm+distance"]
 Distance = Literal["geodesic", "euclidean"]
 RmPotential = Literal["stages", "value"]
 EpsilonEncoding = Literal["argmax", "share"]
+FailurePotential = Literal["kept", "zero"]
 SHAPINGS: tuple[str, ...] = get_args(Shaping)
 DISTANCES: tuple[str, ...] = get_args(Distance)
 RM_POTENTIALS: tuple[str, ...] = get_args(RmPotential)
 EPSILON_ENCODINGS: tuple[str, ...] = get_args(EpsilonEncoding)
+FAILURE_POTENTIALS: tuple[str, ...] = get_args(FailurePotential)
 
 
 @dataclass(frozen=True)
@@ -37,6 +39,12 @@ class ArenaOptions:
     # did worse (delivery 0 % complete vs 100 %, case2 72 % vs 100 %): fspo.arena.shaping's
     # docstring and the README's section Shaping give the measurement.
     shaping_gamma: float = 0.999
+    # Phi(s') on a step that ends the episode other than at a reward machine's goal (a
+    # violation, an LDBA's rejecting sink, a collision with terminate_on_collision): "kept",
+    # the state left keeps its potential and the step pays no shaping (F = 0); "zero", Phi(s')
+    # = 0 as at the goal, which pays -Phi(s) > 0 for ending there: under g > gamma it paid
+    # the LDBA tasks for entering the sink (fspo.arena.shaping, "Ends that fail")
+    failure_potential: FailurePotential = "kept"
     # k of the "rm+distance" potential: Phi -= k * distance to go / arena diagonal
     distance_weight: float = 100.0
     # how that distance is measured: "geodesic" (around obstacles, to the end of the task) or
@@ -89,7 +97,8 @@ class ArenaOptions:
             return out
         for name, allowed in (("shaping", SHAPINGS), ("distance", DISTANCES),
                               ("rm_potential", RM_POTENTIALS),
-                              ("epsilon_encoding", EPSILON_ENCODINGS)):
+                              ("epsilon_encoding", EPSILON_ENCODINGS),
+                              ("failure_potential", FAILURE_POTENTIALS)):
             if getattr(self, name) not in allowed:
                 out.append(f"{name} {getattr(self, name)!r} is not one of {', '.join(allowed)}")
         if not 0.0 < self.shaping_gamma < 1.0:
