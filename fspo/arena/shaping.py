@@ -2,9 +2,10 @@
 
 `PotentialShaping` wraps an env whose info has `rm_state` (a `RewardMachineWrapper`) and, for a
 distance term, `position`; `Potential` is Phi(q, position) (Ng, Harada, Russell 1999). Phi = 0
-at terminal states, so along any episode of T steps the g-discounted sum of F telescopes:
-sum_t g^t F_t = g^T Phi(s_T) - Phi(s_0). `info["shaping"]` holds F; `info["rm_reward"]` stays
-the raw reward, which metrics use.
+at the goal, so along an episode of T steps that ends there or at the time limit the
+g-discounted sum of F telescopes: sum_t g^t F_t = g^T Phi(s_T) - Phi(s_0). An episode that
+ends short of the goal stops the sum at the state its last step left (below, "Ends that
+fail"). `info["shaping"]` holds F; `info["rm_reward"]` stays the raw reward, which metrics use.
 
 The potential (make_arena's options, fspo.arena.options.ArenaOptions):
   rm part, "stages": Phi(q) = -stage_weight * (RM stages left). "value": Phi(q) = V*(q), the
@@ -60,6 +61,22 @@ optimum and costs what it costs on the reward machines: standing still pays (1 -
 step, and patrol's seed 0 made no accepting visit in the whole run (5.21 per episode with
 0.999; README, "The LDBA shaping rule, measured at last"). So LDBA tasks keep 0.999 as well.
 `rm_potential: value` is for reward machines only.
+
+Ends that fail (stop 38, `failure_potential`). Until then every terminal step had Phi(s') = 0,
+the goal's potential, so the step that ended an episode in a violation, an LDBA's rejecting
+sink or a collision (with `terminate_on_collision`) paid F = -Phi(s) = |Phi(s)|: 40 to 300 for
+ending where the task had failed. Under the learner's discount standing still at Phi is worth
+(1 - g) |Phi| / (1 - gamma) = 0.1 |Phi| for ever, so the sink paid ten times more than staying.
+A reward machine's violation reward (r0 x max_steps, -600 on reach_avoid) outweighed it; an LDBA
+task's is 0 (the wrapper keeps the product's objective with it), and there the sink was the best
+return on offer: the holdout's rnd-041-r entered it by step 66 in 1,774 of its 1,784 FSPO
+episodes. Now ("kept", the default) such a step pays F = 0: the failed state keeps the
+potential of the state the step left, so a violation is worth its `violation_reward` and no
+more, below standing still. Only a reward machine's goal (`info["is_success"]` on a terminal
+step; an LDBA episode never ends at its goal) has Phi = 0. Under g = gamma this moves the
+sink's return by gamma^T Phi(s_(T-1)) <= 0, a penalty for failing far from the goal, as a
+violation reward is; a run with no episode ending short of the goal trains bitwise as before.
+"zero" restores the old rule.
 """
 
 from __future__ import annotations
