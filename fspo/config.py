@@ -145,7 +145,8 @@ class TrainConfig(BaseModel):
         _ARENA.shaping_gamma, description="discount of the shaping term (null: gamma)")
     failure_potential: FailurePotential = Field(
         _ARENA.failure_potential, description="the shaping on a step that ends the episode "
-        "short of the goal: kept (no shaping on it) or zero (Phi = 0 there, as at the goal)")
+        "short of the goal: kept (no shaping on it), zero (Phi = 0 there, as at the goal) or "
+        "auto (kept on an LDBA product, zero on a reward machine)")
     seed: Whole = Field(0, description="random seed")
     total_steps: Steps = Field(100_000, description="env steps of the main run (baseline not "
                                "included; rounded up to whole rollouts)")

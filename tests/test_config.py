@@ -70,15 +70,15 @@ def test_shaping_gamma_none_means_the_learners_gamma():
 
 
 def test_failure_potential_reaches_the_env_and_refuses_other_words():
-    assert TrainConfig().arena_options().failure_potential == "kept"
+    assert TrainConfig().arena_options().failure_potential == "auto"
     changes, flags = settings_of(["failure_potential=zero"])
     cfg = with_overrides(TrainConfig(), changes, flags)
     assert cfg.arena_options().failure_potential == "zero"
-    refused = "--set failure_potential: 'none' is not one of kept, zero"
+    refused = "--set failure_potential: 'none' is not one of auto, kept, zero"
     with pytest.raises(ConfigError, match=refused):
         with_overrides(TrainConfig(), {"failure_potential": "none"},
                        {"failure_potential": "--set failure_potential"})
-    with pytest.raises(ValueError, match="failure_potential 'none' is not one of kept, zero"):
+    with pytest.raises(ValueError, match="failure_potential 'none' is not one of auto, kept, zero"):
         ArenaOptions(failure_potential="none")  # type: ignore[arg-type]
 
 

@@ -112,3 +112,39 @@ def test_a_type_error_inside_a_wrapper_surfaces_as_itself(monkeypatch) -> None:
         fspo.arena.make.make_arena(CASE2)  # gymnasium.make would append its own words
     assert str(err.value) == "broken inside the wrapper"
     assert len(closed) == 1
+
+
+def into_the_hazard(task: str, **options) -> tuple[float, float, dict]:
+    """Stand at (1.5, 1.5) beside reach_avoid's hazard h ([1.7, 3.3]^2), then at its centre:
+    (Phi of the state left, by the env's own potential; F of the step into h; its info)."""
+    env = gym.make("fspo/Arena-v0", task=task, **options)
+    env.reset(seed=0)
+    potential = env.get_wrapper_attr("potential")
+    key = env.get_wrapper_attr("state_key")
+    stop = np.zeros(2, np.float32)
+    env.unwrapped.world.place_robot(1.5, 1.5, 0.0)
+    *_, info = env.step(stop)
+    phi = potential(info[key], info.get("position"))
+    env.unwrapped.world.place_robot(2.5, 2.5, 0.0)
+    _, _, terminated, _, info = env.step(stop)
+    env.close()
+    assert terminated and info["violation"]
+    return phi, info["shaping"], info
+
+
+@pytest.mark.parametrize("formula", ["F(a & F(b & F c)) & G !h", "G F a & G F b & G !h"])
+def test_auto_keeps_the_potential_on_an_ldba_and_zeroes_it_on_a_reward_machine(
+        tmp_path: Path, formula: str) -> None:
+    """The same arena and hazard: the reward machine's violation pays -Phi(s) under auto
+    (zero), the LDBA's sink pays nothing (kept); each rule asked for by name holds on both."""
+    text = (ROOT / "tasks" / "reach_avoid.yaml").read_text("utf-8")
+    task = tmp_path / "task.yaml"
+    task.write_text(text.replace('formula: "F(a & F(b & F c)) & G !h"', f'formula: "{formula}"'),
+                    "utf-8")
+    ldba = formula.startswith("G F")
+    phi, f, info = into_the_hazard(str(task))
+    assert ("ldba_state" in info) == ldba and phi < -20.0
+    assert f == (0.0 if ldba else pytest.approx(-phi))
+    assert into_the_hazard(str(task), failure_potential="kept")[1] == 0.0
+    phi, f, _ = into_the_hazard(str(task), failure_potential="zero")
+    assert f == pytest.approx(-phi)

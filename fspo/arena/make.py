@@ -116,9 +116,12 @@ def wrap_arena(env: Any, automaton: RewardMachine | LDBA, opts: ArenaOptions) ->
             to_go = (geodesic if opts.distance == "geodesic"
                      else EuclideanToGo(progress.targets, areas))
         potential = _potential(automaton, progress, to_go, opts, diag, env.geometry)
+        ldba = isinstance(automaton, LDBA)
+        failure = opts.failure_potential
+        if failure == "auto":  # ArenaOptions' comment says why the two kinds differ
+            failure = "kept" if ldba else "zero"
         out = PotentialShaping(out, potential, opts.shaping_gamma, state_key,
-                               goal_ends=not isinstance(automaton, LDBA),
-                               failure_potential=opts.failure_potential)
+                               goal_ends=not ldba, failure_potential=failure)
     if opts.time_aware:  # over the shaping: a time-out keeps its potential (time_limit's doc)
         out = TimeAware(out, task.episode.max_steps)
     if opts.guide:

@@ -20,7 +20,7 @@ Shaping = Literal["none", "rm", "rm+distance"]
 Distance = Literal["geodesic", "euclidean"]
 RmPotential = Literal["stages", "value"]
 EpsilonEncoding = Literal["argmax", "share"]
-FailurePotential = Literal["kept", "zero"]
+FailurePotential = Literal["auto", "kept", "zero"]
 SHAPINGS: tuple[str, ...] = get_args(Shaping)
 DISTANCES: tuple[str, ...] = get_args(Distance)
 RM_POTENTIALS: tuple[str, ...] = get_args(RmPotential)
@@ -42,9 +42,12 @@ class ArenaOptions:
     # Phi(s') on a step that ends the episode other than at a reward machine's goal (a
     # violation, an LDBA's rejecting sink, a collision with terminate_on_collision): "kept",
     # the state left keeps its potential and the step pays no shaping (F = 0); "zero", Phi(s')
-    # = 0 as at the goal, which pays -Phi(s) > 0 for ending there: under g > gamma it paid
-    # the LDBA tasks for entering the sink (fspo.arena.shaping, "Ends that fail")
-    failure_potential: FailurePotential = "kept"
+    # = 0 as at the goal, which pays -Phi(s) > 0 for ending there. "auto": kept on an LDBA
+    # product (whose violation reward is 0, so the cash-in was its only price, and a positive
+    # one), zero on a reward machine (measured: with kept, reach_avoid met its target in 1 seed
+    # of 6 against 4, and two of its evaluations completed nothing). fspo.arena.shaping, "Ends
+    # that fail"
+    failure_potential: FailurePotential = "auto"
     # k of the "rm+distance" potential: Phi -= k * distance to go / arena diagonal
     distance_weight: float = 100.0
     # how that distance is measured: "geodesic" (around obstacles, to the end of the task) or

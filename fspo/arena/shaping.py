@@ -54,9 +54,9 @@ discount: gamma_B never enters and the env needs no option for it. On the other 
 above holds: with g != gamma every non-accepting step adds (g - gamma) Phi(s'). For a task that
 ends that term favours finishing; for a task that cycles it does not: with g > gamma it pays
 for lingering in front of an accepting region more than for going round (the potential drops
-after each visit, to the whole next round's), and on a task whose sink ends the episode it pays
-for entering the sink (the drain stops there: the holdout's rnd-041-r entered it by step 66 in
-1,774 of its 1,784 FSPO episodes). The learner's gamma (`shaping_gamma: null`) keeps the
+after each visit, to the whole next round's), and on a task whose sink ends the episode it paid
+for entering the sink while the sink's step had Phi = 0 (below, "Ends that fail": the holdout's
+rnd-041-r entered it by step 66 in 1,774 of its 1,784 FSPO episodes). The learner's gamma (`shaping_gamma: null`) keeps the
 optimum and costs what it costs on the reward machines: standing still pays (1 - gamma) |Phi| a
 step, and patrol's seed 0 made no accepting visit in the whole run (5.21 per episode with
 0.999; README, "The LDBA shaping rule, measured at last"). So LDBA tasks keep 0.999 as well.
@@ -67,16 +67,22 @@ the goal's potential, so the step that ended an episode in a violation, an LDBA'
 sink or a collision (with `terminate_on_collision`) paid F = -Phi(s) = |Phi(s)|: 40 to 300 for
 ending where the task had failed. Under the learner's discount standing still at Phi is worth
 (1 - g) |Phi| / (1 - gamma) = 0.1 |Phi| for ever, so the sink paid ten times more than staying.
-A reward machine's violation reward (r0 x max_steps, -600 on reach_avoid) outweighed it; an LDBA
-task's is 0 (the wrapper keeps the product's objective with it), and there the sink was the best
-return on offer: the holdout's rnd-041-r entered it by step 66 in 1,774 of its 1,784 FSPO
-episodes. Now ("kept", the default) such a step pays F = 0: the failed state keeps the
-potential of the state the step left, so a violation is worth its `violation_reward` and no
-more, below standing still. Only a reward machine's goal (`info["is_success"]` on a terminal
-step; an LDBA episode never ends at its goal) has Phi = 0. Under g = gamma this moves the
-sink's return by gamma^T Phi(s_(T-1)) <= 0, a penalty for failing far from the goal, as a
-violation reward is; a run with no episode ending short of the goal trains bitwise as before.
-"zero" restores the old rule.
+"kept" pays F = 0 on such a step instead: the failed state keeps the potential of the state
+the step left, so a violation is worth its `violation_reward` and no more, below standing still.
+Only a reward machine's goal (`info["is_success"]` on a terminal step; an LDBA episode never
+ends at its goal) has Phi = 0. Under g = gamma, kept moves a failed episode's return by
+gamma^T Phi(s_(T-1)) <= 0, a penalty for failing far from the goal, as a violation reward is.
+A run none of whose episodes ends short of the goal from a state with Phi != 0 trains bitwise
+the same under both rules (a sink entered from an accepting state pays 0 either way).
+
+The default, "auto", is kept on an LDBA product and zero on a reward machine, from the
+measurements (README, "Ends that fail pay no shaping"): an LDBA task's violation reward is 0,
+so the cash-in was its only price and a positive one (the holdout's rnd-041-r entered its sink
+by step 66 in 1,774 of its 1,784 FSPO episodes; 306 of 462 with kept), and of the 13 LDBA tasks
+with sink entries 10 met the suites' criteria with kept against 9 (two gained, one lost, all
+three within 5 points of the line); a reward machine prices a violation itself (r0 x
+max_steps, -600 on reach_avoid), and there kept met reach_avoid's target in 1 seed of 6
+against 4, two of its evaluations completing nothing.
 """
 
 from __future__ import annotations
