@@ -56,10 +56,11 @@ ends that term favours finishing; for a task that cycles it does not: with g > g
 for lingering in front of an accepting region more than for going round (the potential drops
 after each visit, to the whole next round's), and on a task whose sink ends the episode it paid
 for entering the sink while the sink's step had Phi = 0 (below, "Ends that fail": the holdout's
-rnd-041-r entered it by step 66 in 1,774 of its 1,784 FSPO episodes). The learner's gamma (`shaping_gamma: null`) keeps the
-optimum and costs what it costs on the reward machines: standing still pays (1 - gamma) |Phi| a
-step, and patrol's seed 0 made no accepting visit in the whole run (5.21 per episode with
-0.999; README, "The LDBA shaping rule, measured at last"). So LDBA tasks keep 0.999 as well.
+rnd-041-r entered it by step 66 in 1,774 of its 1,784 FSPO episodes). The learner's gamma
+(`shaping_gamma: null`) keeps the optimum and costs what it costs on the reward machines:
+standing still pays (1 - gamma) |Phi| a step, and patrol's seed 0 made no accepting visit in
+the whole run (5.21 per episode with 0.999; README, "The LDBA shaping rule, measured at
+last"). So LDBA tasks keep 0.999 as well.
 `rm_potential: value` is for reward machines only.
 
 Ends that fail (stop 38, `failure_potential`). Until then every terminal step had Phi(s') = 0,
