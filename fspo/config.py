@@ -686,8 +686,13 @@ RECORDED_BEFORE = {
     "keep": "last", "lambda_anneal": None, "baseline_lambda_anneal": None, "lambda_hold": False,
     "baseline_lambda_hold": False, "lambda_kp": 0.0, "lambda_kd": 0.0, "baseline_lambda_kp": 0.0,
     "baseline_lambda_kd": 0.0, "dead_states_sink": False, "epsilon_lookahead": False,
-    "epsilon_encoding": "share", "epsilon_move_rate": None,
+    "epsilon_encoding": "share", "epsilon_move_rate": None, "failure_potential": "zero",
 }
+
+# Fields removed since runs were recorded: (the value that left the field off, when it went). A
+# run recorded with the field off trained as today's code does and reads back without it; one
+# recorded with it on trained with code that is gone, and is refused by name.
+RETIRED = {"proj_cost_floor": (None, "stop 37, commit ee63745")}
 
 
 # the pi_B phases' PPO-Lagrangian settings and the field of the phase's own config each becomes
@@ -720,9 +725,15 @@ def renamed_in_record(data: dict[str, Any]) -> dict[str, Any]:
 
 
 def config_from_record(data: dict[str, Any], where: str = "config") -> TrainConfig:
-    """The TrainConfig a run was trained with, from its recorded mapping (see RECORDED_BEFORE
-    and renamed_in_record)."""
-    return config_from_mapping({**RECORDED_BEFORE, **renamed_in_record(data)}, where)
+    """The TrainConfig a run was trained with, from its recorded mapping (see RECORDED_BEFORE,
+    RETIRED and renamed_in_record)."""
+    for key, (off, gone) in RETIRED.items():
+        if key in data and data[key] != off:
+            raise ConfigError(
+                f"{where}: {key}: {data[key]!r}: the run trained with an option removed since "
+                f"({gone}); read it with the fspo of a commit before that")
+    kept = {k: v for k, v in data.items() if k not in RETIRED}
+    return config_from_mapping({**RECORDED_BEFORE, **renamed_in_record(kept)}, where)
 
 
 DEFAULT_COST_LIMIT = 25.0

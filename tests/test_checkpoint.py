@@ -204,6 +204,11 @@ def test_a_recorded_config_without_new_fields_reads_back_as_trained() -> None:
     del old["epsilon_move_rate"]
     assert config_from_record(old).epsilon_move_rate is None
     assert TrainConfig().epsilon_move_rate == 0.01
+    # and one from before failure_potential gave every end Phi = 0
+    old = TrainConfig().to_dict()
+    del old["failure_potential"]
+    assert config_from_record(old).failure_potential == "zero"
+    assert TrainConfig().failure_potential == "auto"
     # and one from before baseline_lambda_hold whose algorithm has no lambda held its pi_B's
     old = {**TrainConfig().to_dict(), "lambda_hold": True}
     del old["baseline_lambda_hold"]
@@ -214,6 +219,19 @@ def test_a_recorded_config_without_new_fields_reads_back_as_trained() -> None:
     del old["baseline_lambda_hold"]
     cfg = config_from_record(old)
     assert (cfg.baseline_lambda_hold, cfg.lambda_hold) == (False, True)
+
+
+def test_a_field_removed_since_reads_back_off_and_is_refused_on() -> None:
+    """stop 37's runs recorded proj_cost_floor (removed in ee63745): null (off, the default)
+    trained as today's code does and reads back without it; 0.05 trained with code that is
+    gone and is refused by name, with the commit to read it with."""
+    from fspo.config import ConfigError, TrainConfig, config_from_record
+
+    assert config_from_record({**TrainConfig().to_dict(), "proj_cost_floor": None}) == \
+        TrainConfig()
+    with pytest.raises(ConfigError, match=r"run\.yaml: proj_cost_floor: 0\.05: the run "
+                       r"trained with an option removed since \(stop 37, commit ee63745\)"):
+        config_from_record({**TrainConfig().to_dict(), "proj_cost_floor": 0.05}, "run.yaml")
 
 
 def test_a_run_recorded_before_the_hold_was_split_resumes_under_its_new_name(tmp_path):
