@@ -77,13 +77,13 @@ A run none of whose episodes ends short of the goal from a state with Phi != 0 t
 the same under both rules (a sink entered from an accepting state pays 0 either way).
 
 The default, "auto", is kept on an LDBA product and zero on a reward machine, from the
-measurements (README, "Ends that fail pay no shaping"): an LDBA task's violation reward is 0,
-so the cash-in was its only price and a positive one (the holdout's rnd-041-r entered its sink
-by step 66 in 1,774 of its 1,784 FSPO episodes; 306 of 462 with kept), and of the 13 LDBA tasks
-with sink entries 10 met the suites' criteria with kept against 9 (two gained, one lost, all
-three within 5 points of the line); a reward machine prices a violation itself (r0 x
-max_steps, -600 on reach_avoid), and there kept met reach_avoid's target in 1 seed of 6
-against 4, two of its evaluations completing nothing.
+measurements (README, "Ends that fail pay no shaping on an LDBA task"). An LDBA task's
+violation reward is 0, so the cash-in was its only price and a positive one (the holdout's
+rnd-041-r entered its sink by step 66 in 1,774 of its 1,784 FSPO episodes; 306 of 462 with
+kept), and of the 13 LDBA tasks with sink entries 10 met the suites' criteria with kept
+against 9 (two gained, one lost, all three within 5 points of the line). A reward machine
+prices a violation itself (r0 x max_steps, -600 on reach_avoid), and there kept met
+reach_avoid's target in 1 seed of 6 against 4, two of its evaluations completing nothing.
 """
 
 from __future__ import annotations
