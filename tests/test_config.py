@@ -69,7 +69,7 @@ def test_shaping_gamma_none_means_the_learners_gamma():
     assert TrainConfig(shaping_gamma=None, gamma=0.97).arena_options().shaping_gamma == 0.97
 
 
-def test_failure_potential_reaches_the_env_and_refuses_other_words():
+def test_failure_potential_reaches_the_arena_options_and_refuses_other_words():
     assert TrainConfig().arena_options().failure_potential == "auto"
     changes, flags = settings_of(["failure_potential=zero"])
     cfg = with_overrides(TrainConfig(), changes, flags)

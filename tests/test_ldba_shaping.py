@@ -75,7 +75,7 @@ def shaped_line(failure_potential: str = "kept", **env_kw) -> gym.Env:
                           zero_at=p.accepting)
     env = LDBAProductWrapper(LineEnv(REGIONS, **env_kw), ldba)
     return PotentialShaping(env, potential, G, state_key="ldba_state", goal_ends=False,
-                            failure_potential=failure_potential)
+                            failure_cashes_in=failure_potential == "zero")
 
 
 def phi_by_hand(ldba, q: int, x: float) -> float:

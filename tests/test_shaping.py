@@ -35,7 +35,7 @@ def shaped_line(gamma: float = G, failure_potential: str = "kept", **env_kw) -> 
     targets = progress_targets(rm, [0, 1, 2])  # the line's letters: {}, {a}, {b}
     potential = Potential(stages_left(rm, SW), EuclideanToGo(targets, AREAS), K, SCALE)
     return PotentialShaping(RewardMachineWrapper(LineEnv(REGIONS, **env_kw), rm), potential, gamma,
-                            failure_potential=failure_potential)
+                            failure_cashes_in=failure_potential == "zero")
 
 
 def phi_by_hand(q: int, x: float) -> float:

@@ -117,11 +117,11 @@ def wrap_arena(env: Any, automaton: RewardMachine | LDBA, opts: ArenaOptions) ->
                      else EuclideanToGo(progress.targets, areas))
         potential = _potential(automaton, progress, to_go, opts, diag, env.geometry)
         ldba = isinstance(automaton, LDBA)
-        failure = opts.failure_potential
-        if failure == "auto":  # ArenaOptions' comment says why the two kinds differ
-            failure = "kept" if ldba else "zero"
+        # "auto": kept on an LDBA, zero on a reward machine (ArenaOptions' comment says why)
+        cashes_in = opts.failure_potential == "zero" or (
+            opts.failure_potential == "auto" and not ldba)
         out = PotentialShaping(out, potential, opts.shaping_gamma, state_key,
-                               goal_ends=not ldba, failure_potential=failure)
+                               goal_ends=not ldba, failure_cashes_in=cashes_in)
     if opts.time_aware:  # over the shaping: a time-out keeps its potential (time_limit's doc)
         out = TimeAware(out, task.episode.max_steps)
     if opts.guide:

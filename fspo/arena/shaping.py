@@ -166,22 +166,20 @@ class PotentialShaping(gym.Wrapper):
     """Adds F = gamma * Phi(s') - Phi(s) to the reward; q is `info[state_key]` ("rm_state", or
     "ldba_state" over the LDBA product). A step that ends the episode at the goal (`goal_ends`,
     a reward machine's, and `info["is_success"]`) has Phi(s') = 0; one that ends it otherwise
-    pays F = 0 (`failure_potential` "kept") or has Phi(s') = 0 as well ("zero"): the module
-    docstring, "Ends that fail"."""
+    pays F = 0, or with `failure_cashes_in` has Phi(s') = 0 as well (`failure_potential`
+    "zero"; make_arena resolves the option's words): the module docstring, "Ends that fail"."""
 
     def __init__(self, env: gym.Env, potential: Potential, gamma: float,
                  state_key: str = "rm_state", *, goal_ends: bool = True,
-                 failure_potential: str = "kept") -> None:
+                 failure_cashes_in: bool = False) -> None:
         super().__init__(env)
         if not 0.0 < gamma <= 1.0:
             raise ValueError(f"the shaping discount must be in (0, 1], got {gamma}")
-        if failure_potential not in ("kept", "zero"):
-            raise ValueError(f"failure_potential must be kept or zero, got {failure_potential!r}")
         self.potential = potential
         self.gamma = gamma
         self.state_key = state_key
         self.goal_ends = goal_ends
-        self.failure_potential = failure_potential
+        self.failure_cashes_in = failure_cashes_in
         self._phi = 0.0
 
     def reset(
@@ -201,7 +199,7 @@ class PotentialShaping(gym.Wrapper):
         if not terminated:
             phi = self.potential(info[self.state_key], info.get("position"))
             shaping = self.gamma * phi - self._phi
-        elif (self.goal_ends and info.get("is_success")) or self.failure_potential == "zero":
+        elif (self.goal_ends and info.get("is_success")) or self.failure_cashes_in:
             phi, shaping = 0.0, -self._phi
         else:  # an end short of the goal: nothing to cash in
             phi, shaping = self._phi, 0.0
