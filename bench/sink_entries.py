@@ -18,11 +18,13 @@ import sys
 from pathlib import Path
 
 PHASES = ("baseline-ppo", "baseline", "")
+Phases = list[tuple[str, list[tuple[int, bool]]]]  # (phase, [(env step, violated)])
 
 
-def phases(run: Path) -> list[tuple[str, list[tuple[int, bool]]]]:
+def phases(run: Path) -> Phases:
     """(phase name, [(env step from the run's start, violated)]) for each phase the run has."""
-    out, offset = [], 0
+    out: Phases = []
+    offset = 0
     for name in PHASES:
         path = run / name / "episodes.csv" if name else run / "episodes.csv"
         if not path.exists():
@@ -70,7 +72,7 @@ def main(argv: list[str] | None = None) -> int:
     return 0
 
 
-def draw(read, window: int, title: str, out: Path) -> None:
+def draw(read: list[tuple[str, Phases]], window: int, title: str, out: Path) -> None:
     import matplotlib
 
     matplotlib.use("Agg")
