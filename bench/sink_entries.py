@@ -4,8 +4,10 @@ reward machine's violated state), over a run's env steps, for runs drawn side by
     .venv/bin/python bench/sink_entries.py OLD_RUN NEW_RUN --labels zero kept \
         --title "rnd-041-r" -o docs/failure-potential-sinks.png
 
-Each run directory's phases are read in the order they trained (`baseline-ppo/`, `baseline/`,
-then the run's own `episodes.csv`), their env steps laid end to end, and the share of the last
+Each run directory's phases are read in the order they trained (pi_B's stages, `baseline/`,
+`baseline-ppo/`, `baseline-ppo_lag/`, by when their episodes.csv was last written: which stage
+became `baseline/` depends on `baseline_algo` and on the Lagrangian stage's outcome; then the
+run's own `episodes.csv`), their env steps laid end to end, and the share of the last
 `--window` episodes that ended by violation is drawn against them; a dotted line marks where
 each later phase starts. It prints, per run and phase, the episodes and how many violated.
 """
@@ -17,21 +19,21 @@ import csv
 import sys
 from pathlib import Path
 
-PHASES = ("baseline-ppo", "baseline", "")
+STAGES = ("baseline", "baseline-ppo", "baseline-ppo_lag")  # fspo.runs' names of pi_B's stages
 Phases = list[tuple[str, list[tuple[int, bool]]]]  # (phase, [(env step, violated)])
 
 
 def phases(run: Path) -> Phases:
     """(phase name, [(env step from the run's start, violated)]) for each phase the run has."""
+    stages = sorted((p for p in (run / s / "episodes.csv" for s in STAGES) if p.exists()),
+                    key=lambda p: p.stat().st_mtime)
     out: Phases = []
     offset = 0
-    for name in PHASES:
-        path = run / name / "episodes.csv" if name else run / "episodes.csv"
-        if not path.exists():
-            continue
+    for path in [*stages, run / "episodes.csv"]:
         with path.open(newline="", encoding="utf-8") as f:
             rows = [(int(r["global_step"]), r["violation"] == "1") for r in csv.DictReader(f)]
-        out.append((name or "fspo", [(offset + s, v) for s, v in rows]))
+        name = path.parent.name if path.parent != run else "fspo"
+        out.append((name, [(offset + s, v) for s, v in rows]))
         offset += max((s for s, _ in rows), default=0)
     return out
 
